@@ -1,5 +1,6 @@
 // Embree 3 implementation of RayCaster: one static triangle mesh of every blocker, occlusion
-// queries through the stream API (rtcOccluded1M), which Embree packetises internally.
+// queries through the stream API (rtcOccluded1M), which Embree packetises internally; closest
+// hits through rtcIntersect1M, mapped back from triangles to the caller's polygons.
 #include <embree3/rtcore.h>
 
 #include <atomic>
@@ -34,7 +35,9 @@ class EmbreeRayCaster final : public RayCaster {
           rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
                                   3 * sizeof(unsigned), triangle_count));
       std::size_t v = 0, t = 0;
-      for (const Polygon& p : blockers) {
+      triangle_polygon_.reserve(triangle_count);
+      for (std::size_t pi = 0; pi < blockers.size(); ++pi) {
+        const Polygon& p = blockers[pi];
         const auto base = static_cast<unsigned>(v);
         for (const Vec3& q : p) {
           vertices[3 * v + 0] = static_cast<float>(q.x());
@@ -46,6 +49,7 @@ class EmbreeRayCaster final : public RayCaster {
           triangles[3 * t + 0] = base;
           triangles[3 * t + 1] = base + static_cast<unsigned>(i);
           triangles[3 * t + 2] = base + static_cast<unsigned>(i + 1);
+          triangle_polygon_.push_back(static_cast<int>(pi));
           ++t;
         }
       }
@@ -54,7 +58,7 @@ class EmbreeRayCaster final : public RayCaster {
       rtcReleaseGeometry(geometry);
       memory_bytes_ = vertex_count * 3 * sizeof(float) + triangle_count * 3 * sizeof(unsigned);
       // Embree's BVH is roughly 2–3 nodes' worth per triangle; count what we can know.
-      memory_bytes_ += triangle_count * 64;
+      memory_bytes_ += triangle_count * (64 + sizeof(int));
     }
     rtcCommitScene(scene_);
     const RTCError error = rtcGetDeviceError(device_);
@@ -101,6 +105,52 @@ class EmbreeRayCaster final : public RayCaster {
     rays_cast_.fetch_add(rays.size(), std::memory_order_relaxed);
   }
 
+  void intersect(std::span<const ShadowRay> rays, std::span<RayHit> hits) const override {
+    constexpr std::size_t kBatch = 64;
+    RTCRayHit batch[kBatch];
+    RTCIntersectContext context;
+    rtcInitIntersectContext(&context);
+    context.flags = RTC_INTERSECT_CONTEXT_FLAG_INCOHERENT;
+    for (std::size_t start = 0; start < rays.size(); start += kBatch) {
+      const std::size_t count = std::min(kBatch, rays.size() - start);
+      for (std::size_t i = 0; i < count; ++i) {
+        const ShadowRay& r = rays[start + i];
+        RTCRayHit& e = batch[i];
+        e.ray.org_x = static_cast<float>(r.origin.x());
+        e.ray.org_y = static_cast<float>(r.origin.y());
+        e.ray.org_z = static_cast<float>(r.origin.z());
+        e.ray.dir_x = static_cast<float>(r.direction.x());
+        e.ray.dir_y = static_cast<float>(r.direction.y());
+        e.ray.dir_z = static_cast<float>(r.direction.z());
+        e.ray.tnear = static_cast<float>(r.t_near);
+        e.ray.tfar = static_cast<float>(r.t_far);
+        e.ray.time = 0.0f;
+        e.ray.mask = std::numeric_limits<unsigned>::max();
+        e.ray.id = static_cast<unsigned>(i);
+        e.ray.flags = 0;
+        e.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+        e.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+      }
+      rtcIntersect1M(scene_, &context, batch, static_cast<unsigned>(count), sizeof(RTCRayHit));
+      for (std::size_t i = 0; i < count; ++i) {
+        RayHit& h = hits[start + i];
+        const RTCRayHit& e = batch[i];
+        if (e.hit.geomID == RTC_INVALID_GEOMETRY_ID) {
+          h = RayHit{};
+          continue;
+        }
+        h.polygon = triangle_polygon_[e.hit.primID];
+        h.t = static_cast<double>(e.ray.tfar);
+        // Embree's Ng = (v1 - v0) × (v2 - v0): the fan's winding, as polygon_normal (tested).
+        const Vec3 ng(static_cast<double>(e.hit.Ng_x), static_cast<double>(e.hit.Ng_y),
+                      static_cast<double>(e.hit.Ng_z));
+        const double n = ng.norm();
+        h.geometric_normal = n > 0.0 ? Vec3(ng / n) : Vec3::Zero();
+      }
+    }
+    rays_cast_.fetch_add(rays.size(), std::memory_order_relaxed);
+  }
+
   std::uint64_t rays_cast() const override { return rays_cast_.load(std::memory_order_relaxed); }
   std::uint64_t memory_bytes() const override { return memory_bytes_; }
 
@@ -108,6 +158,7 @@ class EmbreeRayCaster final : public RayCaster {
   RTCDevice device_ = nullptr;
   RTCScene scene_ = nullptr;
   std::uint64_t memory_bytes_ = 0;
+  std::vector<int> triangle_polygon_;  // Embree primID → index into the blockers
   mutable std::atomic<std::uint64_t> rays_cast_{0};
 };
 

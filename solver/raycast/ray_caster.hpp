@@ -19,6 +19,16 @@ struct ShadowRay {
   double t_far = 1.0;
 };
 
+// The nearest surface along a ray: `polygon` indexes the blockers the caster was built from
+// (-1 when nothing is hit), `t` in the ray's units, `geometric_normal` unit, of the polygon
+// as built (its winding), not flipped towards the ray.
+struct RayHit {
+  int polygon = -1;
+  double t = 0.0;
+  Vec3 geometric_normal = Vec3::Zero();
+  bool hit() const { return polygon >= 0; }
+};
+
 class RayCaster {
  public:
   virtual ~RayCaster() = default;
@@ -28,6 +38,13 @@ class RayCaster {
     std::uint8_t blocked = 0;
     occluded(std::span<const ShadowRay>(&ray, 1), std::span<std::uint8_t>(&blocked, 1));
     return blocked != 0;
+  }
+  // Closest hit on each ray's segment (t_near, t_far), for path tracing and rendering.
+  virtual void intersect(std::span<const ShadowRay> rays, std::span<RayHit> hits) const = 0;
+  RayHit intersect(const ShadowRay& ray) const {
+    RayHit hit;
+    intersect(std::span<const ShadowRay>(&ray, 1), std::span<RayHit>(&hit, 1));
+    return hit;
   }
   virtual std::uint64_t rays_cast() const = 0;
   virtual std::uint64_t memory_bytes() const = 0;

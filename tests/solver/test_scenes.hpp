@@ -19,6 +19,9 @@ class EmptyRayCaster final : public RayCaster {
   void occluded(std::span<const ShadowRay> rays, std::span<std::uint8_t> blocked) const override {
     for (std::size_t i = 0; i < rays.size(); ++i) blocked[i] = 0;
   }
+  void intersect(std::span<const ShadowRay> rays, std::span<RayHit> hits) const override {
+    for (std::size_t i = 0; i < rays.size(); ++i) hits[i] = RayHit{};
+  }
   std::uint64_t rays_cast() const override { return 0; }
   std::uint64_t memory_bytes() const override { return 0; }
 };
