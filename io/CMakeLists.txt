@@ -9,7 +9,9 @@ imrad_target(imrad_io_read)
 target_link_libraries(imrad_io_read PUBLIC imrad_solver PRIVATE nlohmann_json::nlohmann_json fmt::fmt)
 
 if(IMRAD_WITH_VTK)
-  file(GLOB_RECURSE IMRAD_IO_WRITE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/output/*.cpp)
+  # state/: the solver state file (binary, no VTK), here for the atomic writer of output/.
+  file(GLOB_RECURSE IMRAD_IO_WRITE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/output/*.cpp
+       ${CMAKE_CURRENT_SOURCE_DIR}/state/*.cpp)
   if(NOT IMRAD_IO_WRITE_SOURCES)
     set(IMRAD_IO_WRITE_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/empty.cpp)
   endif()

@@ -5,6 +5,7 @@
 
 #include <map>
 
+#include "io/scene/change_parser.hpp"
 #include "io/scene/geometry_builder.hpp"
 #include "io/scene/scene_sections.hpp"
 
@@ -18,7 +19,7 @@ struct LayerState {
 
 class ChangeChecker {
  public:
-  ChangeChecker(const LoadContext& context, Scene& scene) : context_(context), scene_(scene) {
+  ChangeChecker(const LoadContext& context, const Scene& scene) : context_(context), scene_(scene) {
     for (const InputSurface& surface : scene.surfaces) {
       LayerState& state = layers_[scene.layers[static_cast<std::size_t>(surface.layer)].name];
       state.surfaces = true;
@@ -36,6 +37,8 @@ class ChangeChecker {
       sky_ = scene.sky;
     }
   }
+
+  void set_replaying(bool on) { replaying_ = on; }
 
   ChangeSpec parse(const JsonRef& node) {
     node.expect_object();
@@ -66,6 +69,7 @@ class ChangeChecker {
     } else if (change.op == "set_photometry") {
       node.check_keys({"op", "luminaire", "photometry"});
       change.luminaire = luminaire(node);
+      if (replaying_) return change;  // no effect on later names; its file may be gone
       PhotometryChoice photometry = parse_photometry(node.at("photometry"), context_);
       change.photometry = std::move(photometry.data);
       change.text = std::move(photometry.source);
@@ -179,10 +183,11 @@ class ChangeChecker {
   }
 
   const LoadContext& context_;
-  Scene& scene_;
+  const Scene& scene_;
   std::map<std::string, LayerState> layers_;
   std::map<std::string, std::string> luminaires_;  // name → layer
   std::optional<SkySpec> sky_;
+  bool replaying_ = false;  // re-reading changes already applied, for their effects only
 };
 
 }  // namespace
@@ -196,3 +201,25 @@ std::vector<ChangeSpec> parse_changes(const JsonRef& node, const LoadContext& co
 }
 
 }  // namespace imrad::scene_io
+
+namespace imrad {
+
+ChangeSpec parse_change(const std::string& json_text, const std::string& source_name,
+                        const Scene& scene, const std::vector<std::string>& earlier,
+                        const std::filesystem::path& base_dir) {
+  const scene_io::LoadContext context{source_name, base_dir};
+  scene_io::ChangeChecker checker(context, scene);
+  checker.set_replaying(true);
+  for (std::size_t i = 0; i < earlier.size(); ++i) {
+    const std::string name = fmt::format("{} (earlier change {})", source_name, i + 1);
+    const scene_io::Json entry = scene_io::parse_json_text(earlier[i], name);
+    checker.parse(scene_io::JsonRef(entry, name, ""));
+  }
+  checker.set_replaying(false);
+  const scene_io::Json entry = scene_io::parse_json_text(json_text, source_name);
+  ChangeSpec change = checker.parse(scene_io::JsonRef(entry, source_name, ""));
+  change.json_path = source_name;
+  return change;
+}
+
+}  // namespace imrad

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <functional>
 #include <span>
+#include <utility>
 #include <vector>
 
 #include "solver/geometry/polygon.hpp"
@@ -70,6 +71,25 @@ class InteractionMesh {
   std::size_t vertex_count() const { return positions_.size(); }
   std::uint64_t patch_bytes() const;
   std::uint64_t vertex_bytes() const;
+
+  // Raw parts, for saving and loading a solver state (io/state). The constructor takes them
+  // as these accessors give them; the caller has checked their consistency (vertex ids in
+  // range, children after their parent, values = vertices × bands).
+  std::span<const std::int32_t> node_vertices() const { return node_vertices_; }
+  std::span<const Vec3> positions() const { return positions_; }
+  std::span<const float> values() const { return values_; }
+  InteractionMesh(int band_count, const Vec3& normal, std::size_t root_count,
+                  std::vector<Node> nodes, std::vector<std::int32_t> node_vertices,
+                  std::vector<Vec3> positions, std::vector<float> values,
+                  std::uint64_t sample_points)
+      : bands_(band_count),
+        normal_(normal),
+        root_count_(root_count),
+        nodes_(std::move(nodes)),
+        node_vertices_(std::move(node_vertices)),
+        positions_(std::move(positions)),
+        values_(std::move(values)),
+        sample_points_(sample_points) {}
 
  private:
   int bands_ = 1;

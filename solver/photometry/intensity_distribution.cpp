@@ -127,6 +127,16 @@ double IntensityDistribution::candela(double c_deg, double gamma_deg) const {
   return (1.0 - b.t) * plane_value(b.i) + b.t * plane_value(b.i + 1);
 }
 
+IntensityDistribution IntensityDistribution::from_parts(PhotometricData data, double total_flux_lm,
+                                                        double max_candela) {
+  validate(data);
+  IntensityDistribution out;
+  out.data_ = std::move(data);
+  out.total_flux_lm_ = total_flux_lm;
+  out.max_candela_ = max_candela;
+  return out;
+}
+
 IntensityDistribution IntensityDistribution::scaled(double factor) const {
   if (!(factor >= 0.0) || !std::isfinite(factor)) {
     throw std::invalid_argument("IntensityDistribution::scaled: factor must be finite and >= 0");

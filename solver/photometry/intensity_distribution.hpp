@@ -19,6 +19,11 @@ class IntensityDistribution {
   IntensityDistribution scaled(double factor) const;
   double max_candela() const { return max_candela_; }
   const PhotometricData& data() const { return data_; }
+  // A distribution restored as saved (io/state): the table with the flux and peak it had,
+  // bit for bit (a rescaled one's flux is the original's times the factor, not a new
+  // integral). Checks the table as the constructor does.
+  static IntensityDistribution from_parts(PhotometricData data, double total_flux_lm,
+                                          double max_candela);
 
  private:
   PhotometricData data_;

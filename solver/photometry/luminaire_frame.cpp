@@ -29,6 +29,14 @@ LuminaireFrame::LuminaireFrame(const Vec3& aim, double spin_deg) {
   c90_ = c0_.cross(nadir_);
 }
 
+LuminaireFrame LuminaireFrame::from_axes(const Vec3& nadir, const Vec3& c0, const Vec3& c90) {
+  LuminaireFrame frame(nadir, 0.0);  // checks nadir is finite and non-zero
+  frame.nadir_ = nadir;
+  frame.c0_ = c0;
+  frame.c90_ = c90;
+  return frame;
+}
+
 PhotometricAngles LuminaireFrame::angles_of(const Vec3& direction) const {
   const double along = direction.dot(nadir_);
   const double x = direction.dot(c0_);

@@ -23,6 +23,8 @@ class LuminaireFrame {
   const Vec3& nadir() const { return nadir_; }
   const Vec3& c0() const { return c0_; }
   const Vec3& c90() const { return c90_; }
+  // A frame restored as saved (io/state), axes bit for bit; they must be orthonormal.
+  static LuminaireFrame from_axes(const Vec3& nadir, const Vec3& c0, const Vec3& c90);
 
  private:
   Vec3 nadir_, c0_, c90_;
