@@ -15,6 +15,8 @@ namespace imrad {
 
 std::unique_ptr<tbb::global_control> limit_threads(int threads);
 void check_method(const SolverSettings& settings);
+void check_changes_for_method(const SolverSettings& settings, const Scene& scene, bool applying);
+void solve_with_method(SolverState& state, const ShootingOptions& options);
 
 int run_probe(const ProbeArgs& args) {
   ProgressPrinter printer(args.quiet);
@@ -28,7 +30,8 @@ int run_probe(const ProbeArgs& args) {
   SolverState state(scene, settings);
   ShootingOptions options;
   options.progress = printer.callback();
-  solve(state, options);
+  check_changes_for_method(settings, scene, args.after_changes);
+  solve_with_method(state, options);
   if (args.after_changes) {
     const std::string failure = apply_changes(state, scene.changes, options, printer, nullptr);
     if (!failure.empty()) {

@@ -15,8 +15,10 @@
 #include "io/output/stats_writer.hpp"
 #include "io/output/vtk_writer.hpp"
 #include "io/scene/scene_loader.hpp"
+#include "io/state/state_file.hpp"
 #include "solver/results_builder.hpp"
 #include "solver/dynamic/change_ops.hpp"
+#include "solver/hr/hr_solver.hpp"
 #include "solver/shooting/shooting.hpp"
 
 namespace imrad {
@@ -35,9 +37,25 @@ std::unique_ptr<tbb::global_control> limit_threads(int threads) {
 }
 
 void check_method(const SolverSettings& settings) {
-  if (settings.method != "im")
-    throw InputError("solver.method '" + settings.method +
-                     "': only \"im\" (interaction meshes) is implemented in this version");
+  if (settings.method != "im" && settings.method != "hr")
+    throw InputError("solver.method '" + settings.method + "': expected \"im\" or \"hr\"");
+}
+
+// Dynamic changes are the interaction meshes' business: HR has no per-layer meshes to scale or
+// recompute, so a scene's changes are refused rather than silently re-solved.
+void check_changes_for_method(const SolverSettings& settings, const Scene& scene, bool applying) {
+  if (settings.method == "hr" && applying && !scene.changes.empty())
+    throw InputError(scene.source_path + ": changes[0]: dynamic changes need method \"im\"; "
+                     "run the HR baseline with --no-changes");
+}
+
+void solve_with_method(SolverState& state, const ShootingOptions& options) {
+  if (state.settings().method == "hr") {
+    solve_hr(state, hr_settings_from(state.settings()), options.progress);
+    if (options.on_step) options.on_step(state.stats().iterations);
+    return;
+  }
+  solve(state, options);
 }
 
 int run_solve(const SolveArgs& args) {
@@ -47,6 +65,8 @@ int run_solve(const SolveArgs& args) {
   SolverSettings settings = scene.solver;
   args.overrides.apply(settings);
   check_method(settings);
+  if (!args.save_state.empty() && settings.method != "im")
+    throw InputError("--save-state: a state can be saved for method \"im\" only (interaction meshes)");
   const auto threads = limit_threads(settings.threads);
 
   const auto build_start = std::chrono::steady_clock::now();
@@ -61,7 +81,8 @@ int run_solve(const SolveArgs& args) {
   options.every = args.every;
   options.multigrid = !args.no_multigrid;
   options.on_step = [&](int) { folder.write_step(state); };
-  solve(state, options);
+  check_changes_for_method(settings, scene, !args.no_changes);
+  solve_with_method(state, options);
 
   // Dynamic changes, in order: each corrected and propagated, each a new time step.
   std::string change_failure;
@@ -76,6 +97,13 @@ int run_solve(const SolveArgs& args) {
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   stats.peak_rss_bytes = peak_rss_bytes();
   write_stats(stats, out / "stats.json");
+  if (!args.save_state.empty()) {
+    // The changes applied (all, unless one failed), for validating later ones.
+    std::vector<std::string> applied;
+    for (std::size_t i = 0; i < stats.changes.size() && i < scene.changes.size(); ++i)
+      applied.push_back(scene.changes[i].raw_json);
+    save_state(args.save_state, state, options, applied);
+  }
   printer.message(fmt::format(
       "{} iterations, residue ratio {:.4g}, {} patches ({} leaves), {} sample points, {} rays, "
       "{:.2f} s -> {}",

@@ -10,11 +10,15 @@
 namespace imrad {
 namespace {
 
-std::string band_suffix(double nm) {
+std::string band_suffix(double nm) { return band_array_suffix(nm); }
+
+}  // namespace
+
+std::string band_array_suffix(double nm) {
   return std::to_string(static_cast<long>(std::lround(nm))) + "nm";
 }
 
-ResultFieldData field_data(const SolverState& state) {
+ResultFieldData result_field_data(const SolverState& state) {
   ResultFieldData f;
   f.scene = state.scene().name;
   f.iteration = state.stats().iterations;
@@ -22,6 +26,10 @@ ResultFieldData field_data(const SolverState& state) {
   for (const Layer& l : state.scene().layers) f.layer_names.push_back(l.name);
   return f;
 }
+
+namespace {
+
+ResultFieldData field_data(const SolverState& state) { return result_field_data(state); }
 
 NamedArray& array(std::vector<NamedArray>& arrays, const std::string& name, bool integer = false) {
   for (NamedArray& a : arrays)
@@ -33,6 +41,7 @@ NamedArray& array(std::vector<NamedArray>& arrays, const std::string& name, bool
 }  // namespace
 
 std::vector<int> emitting_layers(const SolverState& state) {
+  if (state.surface_solution()) return state.surface_solution()->emitting_layers();
   std::vector<int> out;
   for (std::size_t l = 0; l < state.layer_count(); ++l) {
     bool emits = state.layer_has_sources(static_cast<int>(l));
@@ -54,6 +63,7 @@ double daylight_factor_reference_lux(const SolverState& state) {
 }
 
 MultiBlockResult build_result(const SolverState& state) {
+  if (state.surface_solution()) return state.surface_solution()->result_blocks(state);
   const double df_reference_lux = daylight_factor_reference_lux(state);
   const Scene& scene = state.scene();
   const std::vector<int> emitters = emitting_layers(state);
@@ -124,6 +134,7 @@ MultiBlockResult build_result(const SolverState& state) {
 }
 
 MultiBlockResult build_interaction_mesh_result(const SolverState& state) {
+  if (state.surface_solution()) return state.surface_solution()->mesh_blocks(state);
   const Scene& scene = state.scene();
   const auto& weights = state.photopic_weights();
   MultiBlockResult result;

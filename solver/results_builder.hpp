@@ -15,6 +15,11 @@ std::vector<int> emitting_layers(const SolverState& state);
 // (CIE type 1 or overcast-1955) without a sun, when daylight is the only light; 0 otherwise.
 double daylight_factor_reference_lux(const SolverState& state);
 
+// Field data of every multiblock (SPEC.md §4): scene, iteration, ratio, layer names.
+ResultFieldData result_field_data(const SolverState& state);
+// "E_total_555nm": the array suffix of a band centre.
+std::string band_array_suffix(double nm);
+
 // result.vtm: one block per layer of receiving surfaces, the union of every surface's trees.
 MultiBlockResult build_result(const SolverState& state);
 // interaction_meshes.vtm: one block per emitting layer, the leaves of every IM(E,R).

@@ -210,6 +210,18 @@ void SolverState::set_sky(const SkySpec& spec) {
   }
 }
 
+void SolverState::restore_sky(const std::optional<SkySpec>& spec, bool with_model) {
+  sky_spec_ = spec;
+  sky_.reset();
+  if (!spec || !with_model) return;
+  SkySpec named = *spec;  // the layer names are the scene's, as in set_sky
+  if (scene_.sky) {
+    named.sky_layer = scene_.sky->sky_layer;
+    named.sun_layer = scene_.sky->sun_layer;
+  }
+  sky_.emplace(make_sky_model(named));
+}
+
 void SolverState::rebuild_ray_caster() {
   std::vector<Polygon> blockers;
   for (const ReceiverSurface& r : receivers_)
@@ -279,6 +291,11 @@ EmitterSet SolverState::emitter_set(int l, bool with_reflection) const {
   std::vector<std::shared_ptr<const EmitterSurfaceTree>> trees(layer.surfaces.size());
   tbb::parallel_for(std::size_t{0}, layer.surfaces.size(), [&](std::size_t k) {
     const ReceiverSurface& r = receivers_[static_cast<std::size_t>(layer.surfaces[k])];
+    if (r.removed) return;
+    if (with_reflection && surface_solution_) {
+      trees[k] = surface_solution_->emitter_tree(r.surface_id);
+      return;
+    }
     const bool reflecting = with_reflection && r.reflects();
     if (!reflecting && !r.emits()) return;
     const std::vector<const InteractionMesh*> incoming =

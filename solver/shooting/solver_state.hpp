@@ -11,6 +11,7 @@
 #include "solver/raycast/ray_caster.hpp"
 #include "solver/scene/scene.hpp"
 #include "solver/shooting/emitter_sources.hpp"
+#include "solver/shooting/surface_solution.hpp"
 #include "solver/stats.hpp"
 
 namespace imrad {
@@ -105,6 +106,21 @@ class SolverState {
   void remove_layer(int l);
   void rebuild_ray_caster();
 
+  // A method other than IM (HR) puts its converged light here; emitter_set(l, true), probes,
+  // grids and result blocks then use it.
+  void set_surface_solution(std::shared_ptr<const SurfaceSolution> solution) {
+    surface_solution_ = std::move(solution);
+  }
+  const SurfaceSolution* surface_solution() const { return surface_solution_.get(); }
+
+  // Restoring a saved state (io/state), on a state just built from the same scene: RM(E,R)
+  // as saved, and the sky as it stood (`with_model` false: the sky was skipped, the scene
+  // being closed when it was last set). Layer records are restored by the caller.
+  void set_residual_mesh(int l, int surface, std::unique_ptr<InteractionMesh> m) {
+    at(residual_, l, surface) = std::move(m);
+  }
+  void restore_sky(const std::optional<SkySpec>& spec, bool with_model);
+
  private:
   using MeshGrid = std::vector<std::vector<std::unique_ptr<InteractionMesh>>>;
   static std::unique_ptr<InteractionMesh>& at(MeshGrid& g, int l, int s) {
@@ -132,6 +148,7 @@ class SolverState {
   std::optional<SkySpec> sky_spec_;
   std::vector<PortalOpening> portals_;
   Stats stats_;
+  std::shared_ptr<const SurfaceSolution> surface_solution_;
 };
 
 // Photometric value Σ w_b x_b of per-band values.

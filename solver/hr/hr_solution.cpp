@@ -1,0 +1,261 @@
+#include "solver/hr/hr_solution.hpp"
+
+#include <algorithm>
+#include <numbers>
+
+#include "solver/results_builder.hpp"
+
+namespace imrad {
+namespace {
+
+NamedArray& array(std::vector<NamedArray>& arrays, const std::string& name, bool integer = false) {
+  for (NamedArray& a : arrays)
+    if (a.name == name) return a;
+  arrays.push_back(NamedArray{name, {}, integer});
+  return arrays.back();
+}
+
+// Leaves of the trees below `roots`, depth first.
+template <class Visit>
+void for_each_leaf(const HrHierarchy& h, const std::vector<std::int32_t>& roots, Visit visit) {
+  std::vector<std::int32_t> stack(roots.rbegin(), roots.rend());
+  while (!stack.empty()) {
+    const std::int32_t n = stack.back();
+    stack.pop_back();
+    const HrNode& node = h.node(n);
+    if (node.leaf()) {
+      visit(n);
+    } else {
+      stack.push_back(node.first_child + 1);
+      stack.push_back(node.first_child);
+    }
+  }
+}
+
+}  // namespace
+
+HrSolution::HrSolution(const SolverState& state, HrSolveResult result)
+    : state_(state), data_(std::move(result)) {
+  std::vector<bool> lights(state.layer_count(), false);
+  for (const HrSourceLink& l : data_.source_links) lights[static_cast<std::size_t>(l.layer)] = true;
+  for (const HrLink& l : data_.links) lights[static_cast<std::size_t>(source_layer(l))] = true;
+  for (std::size_t l = 0; l < lights.size(); ++l)
+    if (lights[l]) emitting_layers_.push_back(static_cast<int>(l));
+}
+
+int HrSolution::source_layer(const HrLink& link) const {
+  const int surface = data_.hierarchy.node(link.source).surface;
+  return state_.receivers()[static_cast<std::size_t>(surface)].layer;
+}
+
+std::vector<double> HrSolution::layer_irradiance(int layer) const {
+  const HrHierarchy& h = data_.hierarchy;
+  const auto nb = static_cast<std::size_t>(h.bands());
+  std::vector<double> e(h.size() * nb, 0.0);
+  for (const HrLink& link : data_.links) {
+    if (source_layer(link) != layer) continue;
+    const double t = static_cast<double>(link.form_factor) * static_cast<double>(link.visibility);
+    const auto b = h.radiosity(link.source);
+    for (std::size_t i = 0; i < nb; ++i) e[static_cast<std::size_t>(link.receiver) * nb + i] += t * b[i];
+  }
+  for (const HrSourceLink& link : data_.source_links)
+    if (link.layer == layer)
+      for (std::size_t i = 0; i < nb; ++i)
+        e[static_cast<std::size_t>(link.receiver) * nb + i] += static_cast<double>(link.irradiance[i]);
+  // Push: children always come after their parent in the node array.
+  for (std::size_t n = 0; n < h.size(); ++n) {
+    const std::int32_t parent = h.node(static_cast<std::int32_t>(n)).parent;
+    if (parent < 0) continue;
+    for (std::size_t i = 0; i < nb; ++i) e[n * nb + i] += e[static_cast<std::size_t>(parent) * nb + i];
+  }
+  return e;
+}
+
+std::shared_ptr<const EmitterSurfaceTree> HrSolution::emitter_tree(int surface) const {
+  const HrHierarchy& h = data_.hierarchy;
+  const ReceiverSurface& r = state_.receivers()[static_cast<std::size_t>(surface)];
+  const std::vector<std::int32_t>& roots = h.surface_roots(surface);
+  if (roots.empty() || !r.active()) return nullptr;
+  const auto nb = static_cast<std::size_t>(h.bands());
+  const auto& weights = state_.photopic_weights();
+  auto tree = std::make_shared<EmitterSurfaceTree>();
+  tree->surface_id = surface;
+  tree->normal = r.normal;
+  tree->pieces = r.pieces;
+  tree->luminous = r.emits();
+  tree->root_count = roots.size();
+  tree->flux_bands.assign(nb, 0.0);
+  // Breadth first from the roots, so siblings stay adjacent and roots come first.
+  std::vector<std::int32_t> order(roots.begin(), roots.end());
+  for (std::size_t i = 0; i < order.size(); ++i) {
+    const HrNode& node = h.node(order[i]);
+    EmitterTreeNode e;
+    e.polygon = node.polygon;
+    e.centroid = node.centroid;
+    e.diameter_m = polygon_diameter(node.polygon);
+    e.area_m2 = node.area_m2;
+    const auto b = h.radiosity(order[i]);
+    e.exitance_bands.assign(b.begin(), b.end());
+    e.exitance_lm_m2 = photometric_value(e.exitance_bands, weights);
+    if (node.leaf()) {
+      // Constant radiosity: every vertex carries the patch's value.
+      for (std::size_t v = 0; v < node.polygon.size(); ++v)
+        e.vertex_exitance_bands.insert(e.vertex_exitance_bands.end(), b.begin(), b.end());
+    } else {
+      e.first_child = static_cast<std::int32_t>(order.size());
+      order.push_back(node.first_child);
+      order.push_back(node.first_child + 1);
+    }
+    if (i < roots.size())
+      for (std::size_t k = 0; k < nb; ++k) tree->flux_bands[k] += e.area_m2 * b[k];
+    tree->nodes.push_back(std::move(e));
+  }
+  tree->flux_lm = photometric_value(tree->flux_bands, weights);
+  if (!(tree->flux_lm > 0.0)) return nullptr;
+  return tree;
+}
+
+MultiBlockResult HrSolution::result_blocks(const SolverState& state) const {
+  const HrHierarchy& h = data_.hierarchy;
+  const Scene& scene = state.scene();
+  const auto nb = static_cast<std::size_t>(h.bands());
+  const auto& weights = state.photopic_weights();
+  const double df_reference_lux = daylight_factor_reference_lux(state);
+  const int declared_bands = scene.band_count();
+  std::vector<std::vector<double>> per_layer;
+  for (int l : emitting_layers_) per_layer.push_back(layer_irradiance(l));
+  std::vector<std::int32_t> links_in(h.size(), 0);
+  for (const HrLink& l : data_.links) ++links_in[static_cast<std::size_t>(l.receiver)];
+  for (const HrSourceLink& l : data_.source_links) ++links_in[static_cast<std::size_t>(l.receiver)];
+
+  MultiBlockResult result;
+  result.field_data = result_field_data(state);
+  for (std::size_t layer = 0; layer < scene.layers.size(); ++layer) {
+    PolygonMeshBlock block;
+    block.name = scene.layers[layer].name;
+    block.cell_offsets.push_back(0);
+    bool any_surface = false;
+    for (const ReceiverSurface& r : state.receivers()) {
+      if (r.layer != static_cast<int>(layer) || !r.active()) continue;
+      any_surface = true;
+      for_each_leaf(h, h.surface_roots(r.surface_id), [&](std::int32_t n) {
+        const HrNode& node = h.node(n);
+        const auto e = h.irradiance(n);
+        const double total_lux = photometric_value(e, weights);
+        const double luminance = photometric_value(h.radiosity(n), weights) / std::numbers::pi;
+        const auto base = static_cast<int>(block.points.size());
+        for (std::size_t v = 0; v < node.polygon.size(); ++v) {
+          block.points.push_back(node.polygon[v]);
+          block.connectivity.push_back(base + static_cast<int>(v));
+          for (std::size_t k = 0; k < emitting_layers_.size(); ++k) {
+            const std::span<const double> vals(per_layer[k].data() + static_cast<std::size_t>(n) * nb, nb);
+            array(block.point_arrays,
+                  "E_" + scene.layers[static_cast<std::size_t>(emitting_layers_[k])].name)
+                .values.push_back(photometric_value(vals, weights));
+          }
+          array(block.point_arrays, "E_total").values.push_back(total_lux);
+          if (df_reference_lux > 0.0)
+            array(block.point_arrays, "DF_percent").values.push_back(100.0 * total_lux / df_reference_lux);
+          array(block.point_arrays, "L_cd_m2").values.push_back(luminance);
+          if (declared_bands > 1)
+            for (int b = 0; b < declared_bands; ++b)
+              array(block.point_arrays,
+                    "E_total_" + band_array_suffix(scene.spectrum.bands_nm[static_cast<std::size_t>(b)]))
+                  .values.push_back(nb == 1 ? e[0] : e[static_cast<std::size_t>(b)]);
+        }
+        block.cell_offsets.push_back(static_cast<int>(block.connectivity.size()));
+        array(block.cell_arrays, "surface_id", true).values.push_back(r.surface_id);
+        array(block.cell_arrays, "layer_id", true).values.push_back(r.layer);
+        array(block.cell_arrays, "depth", true).values.push_back(node.depth);
+        array(block.cell_arrays, "area_m2").values.push_back(node.area_m2);
+        array(block.cell_arrays, "samples", true).values.push_back(0);
+        array(block.cell_arrays, "links", true).values.push_back(links_in[static_cast<std::size_t>(n)]);
+        // HR has no unshot flux; its analogue is what the last sweep still changed.
+        array(block.cell_arrays, "residue_lm")
+            .values.push_back(data_.last_change_lm.empty() ? 0.0 : data_.last_change_lm[static_cast<std::size_t>(n)]);
+      });
+    }
+    if (any_surface) result.blocks.push_back(std::move(block));
+  }
+  return result;
+}
+
+// interaction_meshes.vtm for HR: per emitting layer, the receiver nodes of that layer's links
+// (HR's mesh for that light), with the irradiance those links carry to each node.
+MultiBlockResult HrSolution::mesh_blocks(const SolverState& state) const {
+  const HrHierarchy& h = data_.hierarchy;
+  const auto nb = static_cast<std::size_t>(h.bands());
+  const auto& weights = state.photopic_weights();
+  MultiBlockResult result;
+  result.field_data = result_field_data(state);
+  for (int layer : emitting_layers_) {
+    std::vector<double> e(h.size() * nb, 0.0);
+    std::vector<std::int32_t> count(h.size(), 0);
+    for (const HrLink& link : data_.links) {
+      if (source_layer(link) != layer) continue;
+      const double t = static_cast<double>(link.form_factor) * static_cast<double>(link.visibility);
+      for (std::size_t i = 0; i < nb; ++i)
+        e[static_cast<std::size_t>(link.receiver) * nb + i] += t * h.radiosity(link.source)[i];
+      ++count[static_cast<std::size_t>(link.receiver)];
+    }
+    for (const HrSourceLink& link : data_.source_links) {
+      if (link.layer != layer) continue;
+      for (std::size_t i = 0; i < nb; ++i)
+        e[static_cast<std::size_t>(link.receiver) * nb + i] += static_cast<double>(link.irradiance[i]);
+      ++count[static_cast<std::size_t>(link.receiver)];
+    }
+    PolygonMeshBlock block;
+    const std::string& name = state.scene().layers[static_cast<std::size_t>(layer)].name;
+    block.name = name;
+    block.cell_offsets.push_back(0);
+    for (std::size_t n = 0; n < h.size(); ++n) {
+      if (count[n] == 0) continue;
+      const HrNode& node = h.node(static_cast<std::int32_t>(n));
+      const double lux = photometric_value(std::span<const double>(e.data() + n * nb, nb), weights);
+      const auto base = static_cast<int>(block.points.size());
+      for (std::size_t v = 0; v < node.polygon.size(); ++v) {
+        block.points.push_back(node.polygon[v]);
+        block.connectivity.push_back(base + static_cast<int>(v));
+        array(block.point_arrays, "E_" + name).values.push_back(lux);
+      }
+      block.cell_offsets.push_back(static_cast<int>(block.connectivity.size()));
+      array(block.cell_arrays, "surface_id", true).values.push_back(node.surface);
+      array(block.cell_arrays, "depth", true).values.push_back(node.depth);
+      array(block.cell_arrays, "area_m2").values.push_back(node.area_m2);
+      array(block.cell_arrays, "links", true).values.push_back(count[n]);
+    }
+    if (block.cell_offsets.size() == 1) {
+      array(block.point_arrays, "E_" + name);
+      for (const char* n : {"surface_id", "depth", "links"}) array(block.cell_arrays, n, true);
+      array(block.cell_arrays, "area_m2");
+    }
+    result.blocks.push_back(std::move(block));
+  }
+  return result;
+}
+
+void HrSolution::fill_stats(Stats& stats) const {
+  const HrHierarchy& h = data_.hierarchy;
+  stats.patches = h.size();
+  stats.leaf_patches = 0;
+  for (std::size_t n = 0; n < h.size(); ++n)
+    if (h.node(static_cast<std::int32_t>(n)).leaf()) ++stats.leaf_patches;
+  stats.links = data_.links.size() + data_.source_links.size();
+  stats.interaction_meshes = 0;
+  stats.memory_bytes.patches = h.memory_bytes();
+  stats.memory_bytes.links = data_.links.capacity() * sizeof(HrLink);
+  for (const HrSourceLink& l : data_.source_links)
+    stats.memory_bytes.links += sizeof(HrSourceLink) + l.irradiance.capacity() * sizeof(float);
+  stats.memory_bytes.samples = 0;
+  stats.memory_bytes.meshes = 0;
+  stats.memory_bytes.acceleration_structure = state_.rays().memory_bytes();
+  stats.rays_cast = state_.rays().rays_cast();
+  std::map<std::string, std::map<std::string, double>> per_layer;
+  for (const HrLink& l : data_.links)
+    per_layer[state_.scene().layers[static_cast<std::size_t>(source_layer(l))].name]["links"] += 1;
+  for (const HrSourceLink& l : data_.source_links)
+    per_layer[state_.scene().layers[static_cast<std::size_t>(l.layer)].name]["links"] += 1;
+  stats.per_layer = std::move(per_layer);
+}
+
+}  // namespace imrad

@@ -1,0 +1,31 @@
+#pragma once
+// Classical hierarchical radiosity (Hanrahan, Salzman & Aupperle 1991) as imrad's baseline:
+// hierarchies over the input surfaces, links with form-factor and visibility estimates,
+// refinement by the BF oracle (or an illuminance-spread variant), Jacobi gathering with
+// push-pull to convergence, re-refinement as the radiosities change. Luminaires, sky and sun
+// are linked to receiver nodes as sources. Everything is stored: that is the method's cost.
+#include <memory>
+
+#include "solver/hr/hr_links.hpp"
+#include "solver/progress.hpp"
+#include "solver/shooting/solver_state.hpp"
+
+namespace imrad {
+
+struct HrSolveResult {
+  HrHierarchy hierarchy{1};
+  std::vector<HrLink> links;                  // sorted by receiver
+  std::vector<HrSourceLink> source_links;     // sorted by receiver
+  std::vector<double> last_change_lm;         // per node: A |ΔB| of the last sweep (leaves)
+  double reference_lux = 0.0;                 // E_ref = Φ_sources / A_receivers
+};
+
+// Solves `state`'s scene by HR and installs the solution on the state (set_surface_solution),
+// so probes, grids and result blocks come from it. Fills stats (method "hr", links, memory).
+void solve_hr(SolverState& state, const HrSettings& settings, const ProgressCallback& progress);
+
+// The settings the scene's solver block and imrad's defaults give (ε = relative_error,
+// A_ε = min_sample_distance², convergence).
+HrSettings hr_settings_from(const SolverSettings& settings);
+
+}  // namespace imrad
