@@ -1,0 +1,60 @@
+// imrad reference: the path-traced illuminance reference at probe points (docs/reference.md).
+#include <fmt/core.h>
+#include <tbb/global_control.h>
+
+#include <algorithm>
+
+#include "apps/commands.hpp"
+#include "apps/progress_printer.hpp"
+#include "io/output/table_writer.hpp"
+#include "io/scene/points_reader.hpp"
+#include "io/scene/scene_loader.hpp"
+#include "solver/reference/path_tracer.hpp"
+
+namespace imrad {
+
+std::unique_ptr<tbb::global_control> limit_threads(int threads);
+
+int run_reference(const ReferenceArgs& args) {
+  ProgressPrinter printer(args.quiet);
+  const Scene scene = load_scene(args.scene);
+  SolverSettings settings = scene.solver;
+  if (args.threads) settings.threads = *args.threads;
+  const auto points_in = read_points_csv(args.points);
+  const auto threads = limit_threads(settings.threads);
+
+  // The state normalises the scene (receivers, bands, luminaires, sky); nothing is solved.
+  const SolverState state(scene, settings);
+  std::vector<ProbePoint> points;
+  for (const PointWithNormal& p : points_in) points.push_back(ProbePoint{p.position, p.normal});
+  ReferenceSettings reference;
+  reference.samples = args.samples.value_or(kDefaultReferenceSamples);
+  reference.seed = args.seed.value_or(scene.solver.seed);
+  reference.progress = printer.callback();
+  const ReferenceResult result = trace_reference(state, points, reference);
+
+  PointTable table;
+  table.columns = {"id", "x", "y", "z", "E_total", "E_total_stderr"};
+  for (const std::string& name : result.layer_names) table.columns.push_back("E_" + name);
+  for (const std::string& name : result.layer_names) table.columns.push_back("E_" + name + "_stderr");
+  double worst_relative = 0.0;
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    std::vector<double> row = {static_cast<double>(i),     points[i].position.x(),
+                               points[i].position.y(),     points[i].position.z(),
+                               result.total_lux[i],        result.total_stderr_lux[i]};
+    row.insert(row.end(), result.lux[i].begin(), result.lux[i].end());
+    row.insert(row.end(), result.stderr_lux[i].begin(), result.stderr_lux[i].end());
+    table.rows.push_back(std::move(row));
+    if (result.total_lux[i] > 0.0)
+      worst_relative = std::max(worst_relative, result.total_stderr_lux[i] / result.total_lux[i]);
+  }
+  write_csv(table, args.out_csv);
+  printer.message(fmt::format(
+      "reference: {} points x {} paths in {:.1f} s ({:.3g} rays), largest relative standard "
+      "error of E_total {:.3f}%",
+      points.size(), reference.samples, result.wall_s, static_cast<double>(result.rays_cast),
+      100.0 * worst_relative));
+  return 0;
+}
+
+}  // namespace imrad

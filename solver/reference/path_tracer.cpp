@@ -1,0 +1,146 @@
+#include "solver/reference/path_tracer.hpp"
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <stdexcept>
+
+namespace imrad {
+namespace {
+
+// Mean and sum of squared deviations of every column of a run of paths (Welford 1962), merged
+// in a fixed order (Chan, Golub & LeVeque 1979) so the result does not depend on threads.
+struct RunningStats {
+  std::uint64_t count = 0;
+  std::vector<double> mean, m2;
+
+  explicit RunningStats(std::size_t columns) : mean(columns, 0.0), m2(columns, 0.0) {}
+  void add(std::span<const double> values) {
+    ++count;
+    const double inv = 1.0 / static_cast<double>(count);
+    for (std::size_t c = 0; c < values.size(); ++c) {
+      const double delta = values[c] - mean[c];
+      mean[c] += delta * inv;
+      m2[c] += delta * (values[c] - mean[c]);
+    }
+  }
+  void merge(const RunningStats& other) {
+    if (other.count == 0) return;
+    const double na = static_cast<double>(count), nb = static_cast<double>(other.count);
+    const double n = na + nb;
+    for (std::size_t c = 0; c < mean.size(); ++c) {
+      const double delta = other.mean[c] - mean[c];
+      mean[c] += delta * nb / n;
+      m2[c] += other.m2[c] + delta * delta * na * nb / n;
+    }
+    count += other.count;
+  }
+  double standard_error(std::size_t c) const {
+    if (count < 2) return 0.0;
+    const double n = static_cast<double>(count);
+    return std::sqrt(std::max(0.0, m2[c]) / (n - 1.0) / n);
+  }
+};
+
+}  // namespace
+
+std::vector<int> reference_layers(const SolverState& state) {
+  const Scene& scene = state.scene();
+  const SkyModel* sky = state.sky();
+  int sky_layer = -1;
+  if (sky != nullptr && scene.sky && sky->ground_luminance_cd_m2() > 0.0)
+    sky_layer = scene.find_layer(scene.sky->sky_layer);  // the ground lights even a dark sky
+  std::vector<int> out;
+  for (std::size_t l = 0; l < state.layer_count(); ++l) {
+    const int layer = static_cast<int>(l);
+    bool emits = state.layer_has_sources(layer) || layer == sky_layer;
+    for (const ReceiverSurface& r : state.receivers())
+      emits = emits || (r.layer == layer && r.active() && r.reflects());
+    if (emits) out.push_back(layer);
+  }
+  return out;
+}
+
+ReferenceResult trace_reference(const SolverState& state, const std::vector<ProbePoint>& points,
+                                const ReferenceSettings& settings) {
+  if (settings.samples < 2)
+    throw std::invalid_argument("the reference needs at least 2 samples per point");
+  if (settings.samples_per_block < 1)
+    throw std::invalid_argument("samples_per_block must be at least 1");
+  const auto start = std::chrono::steady_clock::now();
+  const auto elapsed_s = [&] {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  };
+
+  ReferenceResult result;
+  result.layers = reference_layers(state);
+  for (int l : result.layers)
+    result.layer_names.push_back(state.scene().layers[static_cast<std::size_t>(l)].name);
+  const PathEstimator estimator(state, result.layers, settings.path);
+  const std::size_t columns = estimator.columns();
+  const std::size_t stats_columns = columns + 1;  // the layers, then the total
+
+  const auto samples = static_cast<std::size_t>(settings.samples);
+  const auto per_block = static_cast<std::size_t>(settings.samples_per_block);
+  const std::size_t blocks = (samples + per_block - 1) / per_block;
+  const std::size_t items = points.size() * blocks;  // point-major: points finish in order
+  std::vector<RunningStats> block_stats(items, RunningStats(stats_columns));
+
+  // Rounds of work between progress reports (about 100 in all).
+  const std::size_t round = std::max<std::size_t>(16, (items + 99) / 100);
+  for (std::size_t first = 0; first < items; first += round) {
+    const std::size_t last = std::min(items, first + round);
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(first, last, 1),
+                      [&](const tbb::blocked_range<std::size_t>& range) {
+      PathScratch scratch;
+      std::vector<double> values(stats_columns);
+      for (std::size_t item = range.begin(); item != range.end(); ++item) {
+        const std::size_t point = item / blocks, block = item % blocks;
+        const ProbePoint& p = points[point];
+        const std::size_t end = std::min(samples, (block + 1) * per_block);
+        for (std::size_t sample = block * per_block; sample < end; ++sample) {
+          PathRng rng(settings.seed, point, sample);
+          std::fill(values.begin(), values.end(), 0.0);
+          estimator.trace(p.position, p.normal, rng, scratch,
+                          std::span<double>(values.data(), columns));
+          double total = 0.0;
+          for (std::size_t c = 0; c < columns; ++c) total += values[c];
+          values[columns] = total;
+          block_stats[item].add(values);
+        }
+      }
+    });
+    if (settings.progress) {
+      ProgressEvent e;
+      const std::size_t done = last / blocks;
+      e.phase = "reference " + std::to_string(done) + "/" + std::to_string(points.size()) +
+                " points";
+      e.elapsed_s = elapsed_s();
+      if (last < items) e.estimate_s = e.elapsed_s * static_cast<double>(items - last) / static_cast<double>(last);
+      settings.progress(e);
+    }
+  }
+
+  for (std::size_t point = 0; point < points.size(); ++point) {
+    RunningStats stats(stats_columns);
+    for (std::size_t block = 0; block < blocks; ++block) stats.merge(block_stats[point * blocks + block]);
+    result.total_lux.push_back(stats.mean[columns]);
+    result.total_stderr_lux.push_back(stats.standard_error(columns));
+    std::vector<double> lux(columns), error(columns);
+    for (std::size_t c = 0; c < columns; ++c) {
+      lux[c] = stats.mean[c];
+      error[c] = stats.standard_error(c);
+    }
+    result.lux.push_back(std::move(lux));
+    result.stderr_lux.push_back(std::move(error));
+  }
+  result.paths = static_cast<std::uint64_t>(points.size()) * samples;
+  result.rays_cast = estimator.rays_cast();
+  result.wall_s = elapsed_s();
+  return result;
+}
+
+}  // namespace imrad
