@@ -1,6 +1,7 @@
 #pragma once
 // The imrad sub-commands. Each returns the process exit status (0 ok, 1 solver failure,
 // 2 bad input); InputError escapes to main, which prints it and returns 2.
+#include <cstdint>
 #include <optional>
 #include <string>
 
@@ -23,6 +24,14 @@ struct SolveArgs {
   bool no_changes = false;
   bool no_multigrid = false;
   bool quiet = false;
+  std::string save_state;  // empty: none
+};
+
+// imrad change STATE --op JSON -o OUTDIR [--save-state F2] [--threads N] [--quiet]
+struct ChangeArgs {
+  std::string state, op, out_dir, save_state;
+  std::optional<int> threads;
+  bool quiet = false;
 };
 
 struct ProbeArgs {
@@ -44,6 +53,30 @@ std::string apply_changes(SolverState& state, const std::vector<ChangeSpec>& cha
                           const ShootingOptions& options, ProgressPrinter& printer,
                           OutputFolder* folder);
 int run_probe(const ProbeArgs& args);
+
+// imrad reference: path-traced illuminance at probe points (docs/reference.md).
+struct ReferenceArgs {
+  std::string scene, points, out_csv;
+  std::optional<int> samples;        // default: kDefaultReferenceSamples
+  std::optional<std::uint64_t> seed;  // default: the scene's solver seed
+  std::optional<int> threads;
+  bool quiet = false;
+};
+int run_reference(const ReferenceArgs& args);
+int run_change(const ChangeArgs& args);
 int run_check(const std::string& scene_path);
+
+// `imrad render` (apps/render_command.cpp, viz/render/): a luminance picture as OpenEXR.
+struct RenderArgs {
+  std::string input, out_exr;  // OUTDIR, FILE.vtm or FILE.pvd; the .exr to write
+  std::optional<std::string> false_colour, array, range;  // range: "LO,HI"
+  bool log_scale = false;
+  bool cull_back_faces = false;
+  bool quiet = false;
+  std::string size = "1600x1000";  // WxH in pixels
+  std::string camera = "fit";      // as imrad view --camera
+  std::optional<int> step;
+};
+int run_render(const RenderArgs& args);
 
 }  // namespace imrad

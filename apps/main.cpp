@@ -37,6 +37,19 @@ int main(int argc, char** argv) {
   solve_cmd->add_flag("--no-multigrid", solve.no_multigrid,
                       "shoot every layer at the final threshold (for comparisons)");
   solve_cmd->add_flag("--quiet", solve.quiet, "no progress output");
+  solve_cmd->add_option("--save-state", solve.save_state,
+                        "write the solved state (after the changes) to this file");
+
+  imrad::ChangeArgs change;
+  CLI::App* change_cmd =
+      app.add_subcommand("change", "apply one dynamic change to a saved state and write results");
+  change_cmd->add_option("state", change.state, "state file (imrad solve --save-state)")->required();
+  change_cmd->add_option("--op", change.op, "the change, JSON as an entry of \"changes\"")->required();
+  change_cmd->add_option("-o,--out", change.out_dir, "output folder")->required();
+  change_cmd->add_option("--save-state", change.save_state, "write the changed state to this file");
+  change_cmd->add_option("--threads", change.threads, "worker threads, 0 = all cores")
+      ->check(CLI::NonNegativeNumber);
+  change_cmd->add_flag("--quiet", change.quiet, "no progress output");
 
   imrad::ProbeArgs probe;
   CLI::App* probe_cmd = app.add_subcommand("probe", "illuminance at points (x,y,z,nx,ny,nz)");
@@ -46,6 +59,19 @@ int main(int argc, char** argv) {
   add_solver_options(probe_cmd, probe.overrides);
   probe_cmd->add_flag("--after-changes", probe.after_changes, "apply the scene's changes first");
   probe_cmd->add_flag("--quiet", probe.quiet, "no progress output");
+
+  imrad::ReferenceArgs reference;
+  CLI::App* reference_cmd =
+      app.add_subcommand("reference", "path-traced illuminance at points, with standard errors");
+  reference_cmd->add_option("scene", reference.scene, "scene JSON")->required();
+  reference_cmd->add_option("--points", reference.points, "CSV of x,y,z,nx,ny,nz")->required();
+  reference_cmd->add_option("-o,--out", reference.out_csv, "result CSV")->required();
+  reference_cmd->add_option("--samples", reference.samples, "paths per point (default 16384)")
+      ->check(CLI::Range(2, 1 << 30));
+  reference_cmd->add_option("--seed", reference.seed, "random seed (default: the scene's)");
+  reference_cmd->add_option("--threads", reference.threads, "worker threads, 0 = all cores")
+      ->check(CLI::NonNegativeNumber);
+  reference_cmd->add_flag("--quiet", reference.quiet, "no progress output");
 
   std::string check_scene;
   CLI::App* check_cmd = app.add_subcommand("check", "validate a scene and print a summary");
@@ -64,6 +90,24 @@ int main(int argc, char** argv) {
                        "fit|top|front|iso|pos=x,y,z:target=x,y,z:up=x,y,z:fov=deg");
   view_cmd->add_option("--step", view.step, "time step of solve.pvd (0-based)");
 
+  imrad::RenderArgs render;
+  CLI::App* render_cmd =
+      app.add_subcommand("render", "luminance picture of a solved output (OpenEXR, cd/m\u00b2)");
+  render_cmd->add_option("input", render.input, "output folder, .vtm or .pvd")->required();
+  render_cmd->add_option("-o,--out", render.out_exr, "the .exr to write")->required();
+  render_cmd->add_option("--camera", render.camera,
+                         "fit|top|front|iso|pos=x,y,z:target=x,y,z:up=x,y,z:fov=deg");
+  render_cmd->add_option("--size", render.size, "image size WxH (default 1600x1000)");
+  render_cmd->add_option("--array", render.array, "L_cd_m2 (default), E_total, E_<layer>, ...");
+  render_cmd->add_option("--false-colour,--false-color", render.false_colour,
+                         "also write this PNG in false colours with a scalar bar");
+  render_cmd->add_flag("--log", render.log_scale, "logarithmic false-colour scale");
+  render_cmd->add_option("--range", render.range, "false-colour range LO,HI");
+  render_cmd->add_flag("--cull-back-faces", render.cull_back_faces,
+                       "rays pass through back faces (as the viewer's culling)");
+  render_cmd->add_option("--step", render.step, "time step of solve.pvd (0-based)");
+  render_cmd->add_flag("--quiet", render.quiet, "no summary on stdout");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -78,8 +122,11 @@ int main(int argc, char** argv) {
   try {
     if (*solve_cmd) return imrad::run_solve(solve);
     if (*probe_cmd) return imrad::run_probe(probe);
+    if (*reference_cmd) return imrad::run_reference(reference);
+    if (*change_cmd) return imrad::run_change(change);
     if (*check_cmd) return imrad::run_check(check_scene);
     if (*view_cmd) return imrad::run_view(view);
+    if (*render_cmd) return imrad::run_render(render);
   } catch (const imrad::InputError& e) {
     std::cerr << "imrad: " << e.what() << "\n";
     return 2;
