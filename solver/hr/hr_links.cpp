@@ -13,6 +13,39 @@ std::vector<Vec3> hr_sample_points(const HrNode& node) {
   return points;
 }
 
+WeightedPoints hr_source_sample_points(const HrNode& node, double spacing_m) {
+  WeightedPoints out;
+  const std::size_t n = node.polygon.size();
+  const double area_m2 = node.area_m2 > 0.0 ? node.area_m2 : 1.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec3& a = node.centroid;
+    const Vec3& b = node.polygon[i];
+    const Vec3& c = node.polygon[(i + 1) % n];
+    const double longest_m = std::max({(b - a).norm(), (c - b).norm(), (a - c).norm()});
+    const int m = std::clamp(static_cast<int>(std::ceil(longest_m / spacing_m)), 1, 4);
+    const double triangle_m2 = 0.5 * (b - a).cross(c - a).norm();
+    const double weight = triangle_m2 / area_m2 / static_cast<double>(m * m);
+    const Vec3 u = (b - a) / m, v = (c - a) / m;
+    // Upright sub-triangles (i, j) and inverted ones: centroids at thirds.
+    for (int i2 = 0; i2 < m; ++i2)
+      for (int j = 0; i2 + j < m; ++j) {
+        out.points.push_back(a + (i2 + 1.0 / 3.0) * u + (j + 1.0 / 3.0) * v);
+        out.weights.push_back(weight);
+        if (i2 + j + 1 < m) {
+          out.points.push_back(a + (i2 + 2.0 / 3.0) * u + (j + 2.0 / 3.0) * v);
+          out.weights.push_back(weight);
+        }
+      }
+  }
+  // The vertices, pulled 5% in (off walls that meet there), detect a shadow edge near a
+  // corner; weight 0: they steer refinement only.
+  for (const Vec3& v : node.polygon) {
+    out.points.push_back(node.centroid + 0.95 * (v - node.centroid));
+    out.weights.push_back(0.0);
+  }
+  return out;
+}
+
 void evaluate_surface_link(const HrNode& receiver, const Vec3& receiver_normal,
                            const HrNode& source, const Vec3& source_normal, const RayCaster& rays,
                            double ray_epsilon_m, int visibility_rays, bool with_spread,

@@ -48,6 +48,16 @@ struct HrSettings {
 // towards it (never on an edge shared with a neighbour or a wall).
 std::vector<Vec3> hr_sample_points(const HrNode& node);
 
+// Sample points of a node for a source link, with area weights summing to 1: the centroids of
+// an m × m split of each centroid-fan triangle, m chosen so sub-triangles are at most
+// `spacing_m` across (1..4), and the vertices pulled 5% in with weight 0. Sources through openings (the sun on a wall) light part of a
+// large patch; five points can all miss the lit part, a stratified set finds it.
+struct WeightedPoints {
+  std::vector<Vec3> points;
+  std::vector<double> weights;
+};
+WeightedPoints hr_source_sample_points(const HrNode& node, double spacing_m);
+
 // F (unoccluded, at the receiver's centroid) and V (shadow rays between paired sample points)
 // of a link from `source` to `receiver`; F = 0 when they do not face each other.
 void evaluate_surface_link(const HrNode& receiver, const Vec3& receiver_normal,

@@ -13,6 +13,8 @@ namespace imrad {
 namespace {
 
 using Clock = std::chrono::steady_clock;
+// Source-link samples at most this far apart on large patches (hr_source_sample_points).
+constexpr double kSourceSampleSpacing_m = 0.5;
 double seconds_since(Clock::time_point t) {
   return std::chrono::duration<double>(Clock::now() - t).count();
 }
@@ -119,7 +121,8 @@ void HrRun::build_source_links() {
                                 normal(wave[i].node), {node.polygon}, -1, state_.rays(),
                                 state_.visibility(), state_.gather(), cull);
       if (source.nothing_reaches()) return;
-      const std::vector<Vec3> points = hr_sample_points(node);
+      const WeightedPoints samples = hr_source_sample_points(node, kSourceSampleSpacing_m);
+      const std::vector<Vec3>& points = samples.points;
       std::vector<double> values(points.size() * nb);
       source.evaluate(points, values);
       HrSourceLink& link = evaluated[i];
@@ -127,7 +130,7 @@ void HrRun::build_source_links() {
       link.layer = layers[static_cast<std::size_t>(wave[i].set)];
       std::vector<double> mean(nb, 0.0);
       for (std::size_t p = 0; p < points.size(); ++p)
-        for (std::size_t b = 0; b < nb; ++b) mean[b] += values[p * nb + b] / static_cast<double>(points.size());
+        for (std::size_t b = 0; b < nb; ++b) mean[b] += samples.weights[p] * values[p * nb + b];
       const double mean_lux = photometric(mean);
       double spread = 0.0;
       for (std::size_t p = 0; p < points.size(); ++p)
@@ -136,7 +139,8 @@ void HrRun::build_source_links() {
       link.spread_lux = static_cast<float>(spread);
       reaches[i] = mean_lux > 0.0 || spread > 0.0 ? 1 : 0;
     });
-    for (const Pending& p : wave) sample_points_ += h().node(p.node).polygon.size() + 1;
+    for (const Pending& p : wave)
+      sample_points_ += hr_source_sample_points(h().node(p.node), kSourceSampleSpacing_m).points.size();
     std::vector<Pending> next;
     for (std::size_t i = 0; i < wave.size(); ++i) {
       if (!reaches[i]) continue;
