@@ -11,6 +11,7 @@ namespace imrad {
 
 struct SolverOverrides {
   std::optional<std::string> method;
+  std::optional<std::string> hr_criterion;
   std::optional<double> relative_error;
   std::optional<double> convergence;
   std::optional<int> threads;
@@ -58,12 +59,30 @@ int run_probe(const ProbeArgs& args);
 struct ReferenceArgs {
   std::string scene, points, out_csv;
   std::optional<int> samples;        // default: kDefaultReferenceSamples
+  std::optional<double> target_error;  // relative; default ReferenceSettings', 0: fixed count
+  std::optional<int> max_samples;
   std::optional<std::uint64_t> seed;  // default: the scene's solver seed
   std::optional<int> threads;
   bool quiet = false;
 };
 int run_reference(const ReferenceArgs& args);
 int run_change(const ChangeArgs& args);
+
+// imrad bench SCENE -o DIR: threshold sweep per method against the path-traced reference
+// (apps/bench_command.cpp, docs/benchmark.md).
+struct BenchArgs {
+  std::string scene, out_dir;
+  std::string methods = "im,hr";
+  std::string hr_criterion = "bf";
+  std::string thresholds = "0.32,0.16,0.08,0.04,0.02,0.01,0.005";
+  std::optional<int> samples;  // reference paths per point in the first round
+  int surface_points = 300;
+  std::optional<int> threads;
+  bool table = false;  // the Results table for every threshold, not only the scene's
+  bool no_plot = false;
+  bool quiet = false;
+};
+int run_bench(const BenchArgs& args);
 int run_check(const std::string& scene_path);
 
 // `imrad render` (apps/render_command.cpp, viz/render/): a luminance picture as OpenEXR.
@@ -71,7 +90,7 @@ struct RenderArgs {
   std::string input, out_exr;  // OUTDIR, FILE.vtm or FILE.pvd; the .exr to write
   std::optional<std::string> false_colour, array, range;  // range: "LO,HI"
   bool log_scale = false;
-  bool cull_back_faces = false;
+  bool cull_back_faces = true;  // --no-cull-back-faces: rays stop at back faces (black)
   bool quiet = false;
   std::string size = "1600x1000";  // WxH in pixels
   std::string camera = "fit";      // as imrad view --camera

@@ -13,6 +13,8 @@ namespace {
 void add_solver_options(CLI::App* cmd, imrad::SolverOverrides& o) {
   cmd->add_option("--method", o.method, "im (interaction meshes) or hr (hierarchical radiosity)")
       ->check(CLI::IsMember({"im", "hr"}));
+  cmd->add_option("--hr-criterion", o.hr_criterion, "HR refinement: bf (default) or illuminance")
+      ->check(CLI::IsMember({"bf", "illuminance"}));
   cmd->add_option("--relative-error", o.relative_error, "refinement threshold (0..1)")
       ->check(CLI::Range(1e-6, 0.999999));
   cmd->add_option("--convergence", o.convergence, "stop when residue / source flux is below")
@@ -66,12 +68,38 @@ int main(int argc, char** argv) {
   reference_cmd->add_option("scene", reference.scene, "scene JSON")->required();
   reference_cmd->add_option("--points", reference.points, "CSV of x,y,z,nx,ny,nz")->required();
   reference_cmd->add_option("-o,--out", reference.out_csv, "result CSV")->required();
-  reference_cmd->add_option("--samples", reference.samples, "paths per point (default 16384)")
+  reference_cmd->add_option("--samples", reference.samples, "paths per point in the first round (default 16384)")
+      ->check(CLI::Range(2, 1 << 30));
+  reference_cmd->add_option("--target-error", reference.target_error,
+                            "relative standard error of E_total to reach with more paths (default 0.003, 0: off)")
+      ->check(CLI::Range(0.0, 1.0));
+  reference_cmd->add_option("--max-samples", reference.max_samples, "paths per point at most (default 262144)")
       ->check(CLI::Range(2, 1 << 30));
   reference_cmd->add_option("--seed", reference.seed, "random seed (default: the scene's)");
   reference_cmd->add_option("--threads", reference.threads, "worker threads, 0 = all cores")
       ->check(CLI::NonNegativeNumber);
   reference_cmd->add_flag("--quiet", reference.quiet, "no progress output");
+
+  imrad::BenchArgs bench;
+  CLI::App* bench_cmd = app.add_subcommand(
+      "bench", "run time against error: threshold sweep of im and hr against the path-traced reference");
+  bench_cmd->add_option("scene", bench.scene, "scene JSON")->required();
+  bench_cmd->add_option("-o,--out", bench.out_dir, "output folder (bench.csv, bench.png, reference.csv)")
+      ->required();
+  bench_cmd->add_option("--methods", bench.methods, "im,hr (default both)");
+  bench_cmd->add_option("--hr-criterion", bench.hr_criterion, "HR refinement: bf (default) or illuminance")
+      ->check(CLI::IsMember({"bf", "illuminance"}));
+  bench_cmd->add_option("--thresholds", bench.thresholds,
+                        "refinement thresholds (default 0.32,0.16,0.08,0.04,0.02,0.01,0.005)");
+  bench_cmd->add_option("--samples", bench.samples, "reference paths per point, first round (default 16384)")
+      ->check(CLI::Range(2, 1 << 30));
+  bench_cmd->add_option("--surface-points", bench.surface_points, "points on the surfaces (default 300)")
+      ->check(CLI::Range(1, 1000000));
+  bench_cmd->add_option("--threads", bench.threads, "worker threads, 0 = all cores")
+      ->check(CLI::NonNegativeNumber);
+  bench_cmd->add_flag("--table", bench.table, "print the Results table for every threshold");
+  bench_cmd->add_flag("--no-plot", bench.no_plot, "skip bench.png");
+  bench_cmd->add_flag("--quiet", bench.quiet, "no progress output");
 
   std::string check_scene;
   CLI::App* check_cmd = app.add_subcommand("check", "validate a scene and print a summary");
@@ -79,7 +107,8 @@ int main(int argc, char** argv) {
 
   imrad::ViewArgs view;
   CLI::App* view_cmd = app.add_subcommand("view", "show a solved output (window or PNG)");
-  view_cmd->add_option("input", view.input, "output folder, .vtm or .pvd")->required();
+  view_cmd->add_option("input", view.input, "output folder, .vtm, .pvd, or a scene JSON to solve first")
+      ->required();
   view_cmd->add_option("--array", view.array, "colour by this array (default E_total)");
   view_cmd->add_option("--layer", view.layer, "colour by E_<layer>; its mesh for --wireframe");
   view_cmd->add_flag("--wireframe", view.wireframe, "draw the interaction mesh / cell edges");
@@ -103,8 +132,9 @@ int main(int argc, char** argv) {
                          "also write this PNG in false colours with a scalar bar");
   render_cmd->add_flag("--log", render.log_scale, "logarithmic false-colour scale");
   render_cmd->add_option("--range", render.range, "false-colour range LO,HI");
-  render_cmd->add_flag("--cull-back-faces", render.cull_back_faces,
-                       "rays pass through back faces (as the viewer's culling)");
+  render_cmd->add_flag("--cull-back-faces,!--no-cull-back-faces", render.cull_back_faces,
+                       "rays pass through back faces, as the viewer culls them (default); "
+                       "--no-cull-back-faces: back faces are black");
   render_cmd->add_option("--step", render.step, "time step of solve.pvd (0-based)");
   render_cmd->add_flag("--quiet", render.quiet, "no summary on stdout");
 
@@ -124,6 +154,7 @@ int main(int argc, char** argv) {
     if (*probe_cmd) return imrad::run_probe(probe);
     if (*reference_cmd) return imrad::run_reference(reference);
     if (*change_cmd) return imrad::run_change(change);
+    if (*bench_cmd) return imrad::run_bench(bench);
     if (*check_cmd) return imrad::run_check(check_scene);
     if (*view_cmd) return imrad::run_view(view);
     if (*render_cmd) return imrad::run_render(render);

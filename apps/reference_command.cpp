@@ -29,19 +29,22 @@ int run_reference(const ReferenceArgs& args) {
   for (const PointWithNormal& p : points_in) points.push_back(ProbePoint{p.position, p.normal});
   ReferenceSettings reference;
   reference.samples = args.samples.value_or(kDefaultReferenceSamples);
+  if (args.target_error) reference.target_relative_error = *args.target_error;
+  if (args.max_samples) reference.max_samples = *args.max_samples;
   reference.seed = args.seed.value_or(scene.solver.seed);
   reference.progress = printer.callback();
   const ReferenceResult result = trace_reference(state, points, reference);
 
   PointTable table;
-  table.columns = {"id", "x", "y", "z", "E_total", "E_total_stderr"};
+  table.columns = {"id", "x", "y", "z", "E_total", "E_total_stderr", "paths"};
   for (const std::string& name : result.layer_names) table.columns.push_back("E_" + name);
   for (const std::string& name : result.layer_names) table.columns.push_back("E_" + name + "_stderr");
   double worst_relative = 0.0;
   for (std::size_t i = 0; i < points.size(); ++i) {
     std::vector<double> row = {static_cast<double>(i),     points[i].position.x(),
                                points[i].position.y(),     points[i].position.z(),
-                               result.total_lux[i],        result.total_stderr_lux[i]};
+                               result.total_lux[i],        result.total_stderr_lux[i],
+                               static_cast<double>(result.point_paths[i])};
     row.insert(row.end(), result.lux[i].begin(), result.lux[i].end());
     row.insert(row.end(), result.stderr_lux[i].begin(), result.stderr_lux[i].end());
     table.rows.push_back(std::move(row));
@@ -50,9 +53,9 @@ int run_reference(const ReferenceArgs& args) {
   }
   write_csv(table, args.out_csv);
   printer.message(fmt::format(
-      "reference: {} points x {} paths in {:.1f} s ({:.3g} rays), largest relative standard "
+      "reference: {} points, {:.3g} paths in {:.1f} s ({:.3g} rays), largest relative standard "
       "error of E_total {:.3f}%",
-      points.size(), reference.samples, result.wall_s, static_cast<double>(result.rays_cast),
+      points.size(), static_cast<double>(result.paths), result.wall_s, static_cast<double>(result.rays_cast),
       100.0 * worst_relative));
   return 0;
 }

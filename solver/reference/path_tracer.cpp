@@ -83,50 +83,78 @@ ReferenceResult trace_reference(const SolverState& state, const std::vector<Prob
   const std::size_t columns = estimator.columns();
   const std::size_t stats_columns = columns + 1;  // the layers, then the total
 
-  const auto samples = static_cast<std::size_t>(settings.samples);
   const auto per_block = static_cast<std::size_t>(settings.samples_per_block);
-  const std::size_t blocks = (samples + per_block - 1) / per_block;
-  const std::size_t items = points.size() * blocks;  // point-major: points finish in order
-  std::vector<RunningStats> block_stats(items, RunningStats(stats_columns));
+  std::vector<RunningStats> point_stats(points.size(), RunningStats(stats_columns));
 
-  // Rounds of work between progress reports (about 100 in all).
-  const std::size_t round = std::max<std::size_t>(16, (items + 99) / 100);
-  for (std::size_t first = 0; first < items; first += round) {
-    const std::size_t last = std::min(items, first + round);
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(first, last, 1),
-                      [&](const tbb::blocked_range<std::size_t>& range) {
-      PathScratch scratch;
-      std::vector<double> values(stats_columns);
-      for (std::size_t item = range.begin(); item != range.end(); ++item) {
-        const std::size_t point = item / blocks, block = item % blocks;
-        const ProbePoint& p = points[point];
-        const std::size_t end = std::min(samples, (block + 1) * per_block);
-        for (std::size_t sample = block * per_block; sample < end; ++sample) {
-          PathRng rng(settings.seed, point, sample);
-          std::fill(values.begin(), values.end(), 0.0);
-          estimator.trace(p.position, p.normal, rng, scratch,
-                          std::span<double>(values.data(), columns));
-          double total = 0.0;
-          for (std::size_t c = 0; c < columns; ++c) total += values[c];
-          values[columns] = total;
-          block_stats[item].add(values);
+  // One round: samples [from[p], to[p]) of every point, in blocks (the unit of parallel work),
+  // merged into point_stats in block order so the numbers do not depend on threads.
+  struct Block {
+    std::size_t point, begin, end;
+  };
+  std::size_t round_index = 0;
+  const auto run_round = [&](const std::vector<std::size_t>& from, const std::vector<std::size_t>& to) {
+    std::vector<Block> work;
+    for (std::size_t p = 0; p < points.size(); ++p)
+      for (std::size_t b = from[p]; b < to[p]; b += per_block) work.push_back({p, b, std::min(to[p], b + per_block)});
+    std::vector<RunningStats> block_stats(work.size(), RunningStats(stats_columns));
+    // Chunks between progress reports (about 100 per round).
+    const std::size_t chunk = std::max<std::size_t>(16, (work.size() + 99) / 100);
+    for (std::size_t first = 0; first < work.size(); first += chunk) {
+      const std::size_t last = std::min(work.size(), first + chunk);
+      tbb::parallel_for(tbb::blocked_range<std::size_t>(first, last, 1),
+                        [&](const tbb::blocked_range<std::size_t>& range) {
+        PathScratch scratch;
+        std::vector<double> values(stats_columns);
+        for (std::size_t item = range.begin(); item != range.end(); ++item) {
+          const Block& w = work[item];
+          const ProbePoint& p = points[w.point];
+          for (std::size_t sample = w.begin; sample < w.end; ++sample) {
+            PathRng rng(settings.seed, w.point, sample);
+            std::fill(values.begin(), values.end(), 0.0);
+            estimator.trace(p.position, p.normal, rng, scratch, std::span<double>(values.data(), columns));
+            double total = 0.0;
+            for (std::size_t c = 0; c < columns; ++c) total += values[c];
+            values[columns] = total;
+            block_stats[item].add(values);
+          }
         }
+      });
+      if (settings.progress) {
+        ProgressEvent e;
+        e.phase = (round_index == 0 ? "reference " : "reference (more paths where noisy) ") +
+                  std::to_string(work[last - 1].point + 1) + "/" + std::to_string(points.size()) + " points";
+        e.iteration = static_cast<int>(round_index);
+        e.elapsed_s = elapsed_s();
+        settings.progress(e);
       }
-    });
-    if (settings.progress) {
-      ProgressEvent e;
-      const std::size_t done = last / blocks;
-      e.phase = "reference " + std::to_string(done) + "/" + std::to_string(points.size()) +
-                " points";
-      e.elapsed_s = elapsed_s();
-      if (last < items) e.estimate_s = e.elapsed_s * static_cast<double>(items - last) / static_cast<double>(last);
-      settings.progress(e);
     }
+    for (std::size_t item = 0; item < work.size(); ++item) point_stats[work[item].point].merge(block_stats[item]);
+    ++round_index;
+  };
+
+  std::vector<std::size_t> from(points.size(), 0), to(points.size(), static_cast<std::size_t>(settings.samples));
+  run_round(from, to);
+  // Adaptive rounds: a point whose relative standard error of E_total is above the target
+  // gets the paths σ ∝ 1/√N says it needs (+10%), up to max_samples.
+  const auto cap = static_cast<std::size_t>(std::max(settings.samples, settings.max_samples));
+  for (int extra = 0; extra < 3 && settings.target_relative_error > 0.0; ++extra) {
+    bool any = false;
+    for (std::size_t p = 0; p < points.size(); ++p) {
+      from[p] = to[p];
+      const double mean = point_stats[p].mean[columns];
+      const double relative = mean > 0.0 ? point_stats[p].standard_error(columns) / mean : 0.0;
+      if (relative <= settings.target_relative_error || to[p] >= cap) continue;
+      const double ratio = relative / settings.target_relative_error;
+      const auto wanted = static_cast<std::size_t>(std::ceil(1.1 * ratio * ratio * static_cast<double>(to[p])));
+      to[p] = std::min(cap, ((wanted + per_block - 1) / per_block) * per_block);
+      any = any || to[p] > from[p];
+    }
+    if (!any) break;
+    run_round(from, to);
   }
 
   for (std::size_t point = 0; point < points.size(); ++point) {
-    RunningStats stats(stats_columns);
-    for (std::size_t block = 0; block < blocks; ++block) stats.merge(block_stats[point * blocks + block]);
+    const RunningStats& stats = point_stats[point];
     result.total_lux.push_back(stats.mean[columns]);
     result.total_stderr_lux.push_back(stats.standard_error(columns));
     std::vector<double> lux(columns), error(columns);
@@ -136,8 +164,9 @@ ReferenceResult trace_reference(const SolverState& state, const std::vector<Prob
     }
     result.lux.push_back(std::move(lux));
     result.stderr_lux.push_back(std::move(error));
+    result.point_paths.push_back(stats.count);
+    result.paths += stats.count;
   }
-  result.paths = static_cast<std::uint64_t>(points.size()) * samples;
   result.rays_cast = estimator.rays_cast();
   result.wall_s = elapsed_s();
   return result;

@@ -12,12 +12,15 @@
 
 namespace imrad {
 
-// Paths per point by default: a standard error of E_total below 0.3% at the work plane of the
-// data scenes (docs/reference.md, measured).
+// Paths per point in the first round; noisy points then get more (target_relative_error).
 inline constexpr int kDefaultReferenceSamples = 16384;
 
 struct ReferenceSettings {
-  int samples = kDefaultReferenceSamples;  // paths per point, >= 2
+  int samples = kDefaultReferenceSamples;  // paths per point, >= 2 (the first round)
+  // Points whose relative standard error of E_total is still above this get more paths, in up
+  // to three further rounds, until they meet it or have max_samples (0: no further rounds).
+  double target_relative_error = 0.003;
+  int max_samples = 16 * kDefaultReferenceSamples;
   std::uint64_t seed = 1;
   // Paths are traced in blocks of this many per point; the block is the unit of parallel work,
   // fixed so that results do not depend on the number of threads.
@@ -31,6 +34,7 @@ struct ReferenceResult {
   std::vector<std::string> layer_names;
   std::vector<double> total_lux, total_stderr_lux;  // per point
   std::vector<std::vector<double>> lux, stderr_lux;  // [point][column]
+  std::vector<std::uint64_t> point_paths;  // paths traced per point
   std::uint64_t paths = 0;
   std::uint64_t rays_cast = 0;
   double wall_s = 0.0;

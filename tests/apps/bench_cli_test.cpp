@@ -1,0 +1,86 @@
+// imrad bench end to end on a small scene: every (method, threshold) run is a row of
+// bench.csv with its errors against the reference, the reference is cached and reused, the
+// summary has the Results table, and bad options exit 2 with one line.
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <sstream>
+
+#include "tests/apps/cli_runner.hpp"
+
+namespace imrad {
+namespace {
+
+using testing::read_file;
+using testing::run_imrad;
+using testing::scratch_dir;
+
+const std::string kScene = std::string(IMRAD_SOURCE_DIR) + "/data/scenes/occluder.json";
+
+std::vector<std::vector<std::string>> read_rows(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  std::vector<std::vector<std::string>> rows;
+  std::string line;
+  while (std::getline(in, line)) {
+    std::stringstream ss(line);
+    std::string field;
+    rows.emplace_back();
+    while (std::getline(ss, field, ',')) rows.back().push_back(field);
+  }
+  return rows;
+}
+
+std::string column(const std::vector<std::vector<std::string>>& rows, std::size_t row, const std::string& name) {
+  for (std::size_t c = 0; c < rows[0].size(); ++c)
+    if (rows[0][c] == name) return rows.at(row).at(c);
+  return "(no column " + name + ")";
+}
+
+TEST(BenchCli, SweepsBothMethodsAgainstTheReference) {
+  const auto dir = scratch_dir("bench_sweep");
+  const std::string out = (dir / "b").string();
+  auto r = run_imrad("bench '" + kScene + "' -o '" + out +
+                         "' --thresholds 0.32,0.04 --samples 256 --surface-points 60 --no-plot --quiet",
+                     dir);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto rows = read_rows(dir / "b" / "bench.csv");
+  ASSERT_EQ(rows.size(), 5u);  // header + im × 2 + hr × 2
+  EXPECT_EQ(column(rows, 1, "method"), "im");
+  EXPECT_EQ(column(rows, 3, "method"), "hr");
+  EXPECT_EQ(std::stod(column(rows, 2, "threshold")), 0.04);
+  for (std::size_t i = 1; i < rows.size(); ++i) {
+    EXPECT_GT(std::stod(column(rows, i, "wall_s")), 0.0);
+    EXPECT_GT(std::stod(column(rows, i, "patches")), 0.0);
+    EXPECT_GT(std::stod(column(rows, i, "surface_points")), 30.0);
+    // The occluder's floor is lit directly: at 0.32 IM is within ~9% RMS of the reference and
+    // HR (constant patches) ~28%; a broken lookup or reference would give ~100%.
+    EXPECT_LT(std::stod(column(rows, i, "surface_rms_pct")), 50.0) << i;
+  }
+  EXPECT_GT(std::stod(column(rows, 3, "links")), 0.0);  // HR counts its links
+  EXPECT_EQ(std::stod(column(rows, 1, "links")), 0.0);
+  // Finer threshold: more patches, and IM's error falls.
+  EXPECT_LT(std::stod(column(rows, 2, "surface_rms_pct")), std::stod(column(rows, 1, "surface_rms_pct")));
+  EXPECT_GT(std::stod(column(rows, 2, "patches")), std::stod(column(rows, 1, "patches")));
+  const std::string summary = read_file(dir / "b" / "bench_summary.txt");
+  EXPECT_NE(summary.find("Results at threshold"), std::string::npos) << summary;
+  EXPECT_NE(summary.find("at 5% RMS error"), std::string::npos) << summary;
+  // Run again: the reference is reused, not traced again.
+  r = run_imrad("bench '" + kScene + "' -o '" + out +
+                    "' --thresholds 0.32 --methods im --samples 256 --surface-points 60 --no-plot",
+                dir);
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.err.find("reusing"), std::string::npos) << r.err;
+}
+
+TEST(BenchCli, BadOptionsExitTwoWithOneLine) {
+  const auto dir = scratch_dir("bench_errors");
+  auto r = run_imrad("bench '" + kScene + "' -o '" + (dir / "b").string() + "' --thresholds 0.1,2", dir);
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(r.err, "imrad: --thresholds: expected numbers in (0, 1) separated by commas, got '2'\n");
+  r = run_imrad("bench '" + kScene + "' -o '" + (dir / "b").string() + "' --methods im,pt", dir);
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(r.err, "imrad: --methods: expected im and/or hr separated by commas, got 'pt'\n");
+}
+
+}  // namespace
+}  // namespace imrad
