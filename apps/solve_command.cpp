@@ -25,6 +25,7 @@ namespace imrad {
 
 void SolverOverrides::apply(SolverSettings& settings) const {
   if (method) settings.method = *method;
+  if (hr_criterion) settings.hr_criterion = *hr_criterion;
   if (relative_error) settings.relative_error = *relative_error;
   if (convergence) settings.convergence = *convergence;
   if (threads) settings.threads = *threads;

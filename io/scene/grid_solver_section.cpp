@@ -46,13 +46,18 @@ GridSpec parse_grid(const JsonRef& node) {
 }
 
 SolverSettings parse_solver(const JsonRef& node) {
-  node.check_keys({"method", "relative_error", "max_samples_per_patch", "min_sample_distance",
+  node.check_keys({"method", "hr_criterion", "relative_error", "max_samples_per_patch", "min_sample_distance",
                    "convergence", "max_iterations", "threads", "seed"});
   SolverSettings settings;
   if (const auto method = node.find("method")) {
     const std::string text = method->is_string() ? method->string() : std::string();
     if (text != "im" && text != "hr") method->fail_expected("\"im\" or \"hr\"");
     settings.method = text;
+  }
+  if (const auto criterion = node.find("hr_criterion")) {
+    const std::string text = criterion->is_string() ? criterion->string() : std::string();
+    if (text != "bf" && text != "illuminance") criterion->fail_expected("\"bf\" or \"illuminance\"");
+    settings.hr_criterion = text;
   }
   settings.relative_error =
       node.number_or("relative_error", settings.relative_error, Range::open(0.0, 1.0));

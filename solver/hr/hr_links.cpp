@@ -48,7 +48,7 @@ WeightedPoints hr_source_sample_points(const HrNode& node, double spacing_m) {
 
 void evaluate_surface_link(const HrNode& receiver, const Vec3& receiver_normal,
                            const HrNode& source, const Vec3& source_normal, const RayCaster& rays,
-                           double ray_epsilon_m, int visibility_rays, bool with_spread,
+                           double ray_epsilon_m, int visibility_rays,
                            HrLink& link) {
   link.form_factor = 0.0f;
   link.visibility = 0.0f;
@@ -60,12 +60,12 @@ void evaluate_surface_link(const HrNode& receiver, const Vec3& receiver_normal,
   if (!(f > 0.0)) return;
   link.form_factor = static_cast<float>(f);
   const std::vector<Vec3> a = hr_sample_points(receiver);
-  if (with_spread) {
-    double spread = 0.0;
-    for (std::size_t i = 1; i < a.size(); ++i)
-      spread = std::max(spread, std::abs(point_polygon_form_factor(a[i], receiver_normal, source.polygon) - f));
-    link.form_factor_spread = static_cast<float>(spread);
+  double spread = 0.0;
+  for (const Vec3& v : receiver.polygon) {
+    const Vec3 probe = receiver.centroid + 0.95 * (v - receiver.centroid);
+    spread = std::max(spread, std::abs(point_polygon_form_factor(probe, receiver_normal, source.polygon) - f));
   }
+  link.form_factor_spread = static_cast<float>(spread);
 
   // Visibility: rays between sample points, the receiver's k-th with the source's (k + 1)-th
   // so the rays cross the pair's shadow region rather than run parallel.

@@ -15,7 +15,9 @@ struct HrLink {
   std::int32_t source = -1;
   float form_factor = 0.0f;  // unoccluded F from the receiver's centroid to the source node
   float visibility = 0.0f;   // fraction of the shadow rays between them that got through
-  float form_factor_spread = 0.0f;  // max |F_i − F| over the receiver's sample points (option)
+  // max |F_i − F| over the receiver's vertices pulled 5% in: a big receiver near its source
+  // sees it far better from a corner than from its centroid (the illuminance oracle's term).
+  float form_factor_spread = 0.0f;
 };
 
 struct HrSourceLink {
@@ -62,7 +64,7 @@ WeightedPoints hr_source_sample_points(const HrNode& node, double spacing_m);
 // of a link from `source` to `receiver`; F = 0 when they do not face each other.
 void evaluate_surface_link(const HrNode& receiver, const Vec3& receiver_normal,
                            const HrNode& source, const Vec3& source_normal, const RayCaster& rays,
-                           double ray_epsilon_m, int visibility_rays, bool with_spread,
+                           double ray_epsilon_m, int visibility_rays,
                            HrLink& link);
 
 }  // namespace imrad

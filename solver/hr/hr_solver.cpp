@@ -222,8 +222,7 @@ bool HrRun::refine_surface_links(bool initial) {
       HrLink& link = wave[i];
       evaluate_surface_link(h().node(link.receiver), normal(link.receiver), h().node(link.source),
                             normal(link.source), state_.rays(), epsilon_m,
-                            settings_.visibility_rays,
-                            settings_.criterion == HrCriterion::illuminance, link);
+                            settings_.visibility_rays, link);
     });
     for (const HrLink& link : wave) {
       if (!(link.form_factor > 0.0f)) continue;  // facing away: no exchange
@@ -377,6 +376,7 @@ HrSettings hr_settings_from(const SolverSettings& settings) {
   hr.epsilon = settings.relative_error;
   hr.min_area_m2 = settings.min_sample_distance * settings.min_sample_distance;
   hr.convergence = settings.convergence;
+  hr.criterion = settings.hr_criterion == "illuminance" ? HrCriterion::illuminance : HrCriterion::bf;
   return hr;
 }
 

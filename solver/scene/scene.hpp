@@ -84,6 +84,9 @@ struct GridSpec {
 
 struct SolverSettings {
   std::string method = "im";  // "im" | "hr"
+  // HR only: "bf" (HSA 1991's B·F oracle) or "illuminance" (the seed paper's variant: the
+  // spread of the transfer over the receiver against the same absolute threshold).
+  std::string hr_criterion = "bf";
   double relative_error = 0.01;
   int max_samples_per_patch = 80;
   double min_sample_distance = 0.10;
