@@ -102,7 +102,7 @@ class ChangeChecker {
       std::erase_if(luminaires_, [&](const auto& entry) { return entry.second == change.layer; });
     } else if (change.op == "add") {
       node.check_keys({"op", "geometry"});
-      change.layer = add_geometry(node.at("geometry"));
+      change.layer = add_geometry(node.at("geometry"), change);
     } else if (change.op == "move") {
       node.check_keys({"op", "layer", "translate", "rotate_deg"});
       change.layer = surface_layer(node);
@@ -163,7 +163,7 @@ class ChangeChecker {
 
   // Builds the geometry like a "geometry" entry, on copies of the tables: the surfaces appear
   // only when the change is applied. Returns the layer when all surfaces share one.
-  std::string add_geometry(const JsonRef& node) {
+  std::string add_geometry(const JsonRef& node, ChangeSpec& change) {
     std::vector<Layer> layers = scene_.layers;
     std::vector<Material> materials = scene_.materials;
     std::vector<InputSurface> surfaces;
@@ -179,6 +179,9 @@ class ChangeChecker {
       if (i == 0) single = name;
       one_layer = one_layer && name == single;
     }
+    change.added_surfaces = surfaces;
+    change.added_layer_table = std::move(layers);
+    change.added_material_table = std::move(materials);
     return one_layer ? single : std::string();
   }
 

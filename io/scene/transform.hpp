@@ -4,6 +4,7 @@
 #include <Eigen/Core>
 
 #include "io/scene/json_access.hpp"
+#include "solver/geometry/rotation.hpp"
 #include "solver/geometry/vec.hpp"
 
 namespace imrad::scene_io {
@@ -18,8 +19,7 @@ struct Transform {
   Vec3 apply(const Vec3& p) const { return linear * p + translation; }
 };
 
-// R = Rz · Ry · Rx: a point is turned about X first. Exact for multiples of 90°.
-Eigen::Matrix3d rotation_xyz_deg(const Vec3& angles_deg);
+using imrad::rotation_xyz_deg;  // solver/geometry/rotation.hpp (move changes use it too)
 
 // {"scale": s | [sx, sy, sz], "rotate_deg": [rx, ry, rz], "translate": [x, y, z]}, all optional.
 Transform parse_transform(const JsonRef& node);

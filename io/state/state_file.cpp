@@ -187,6 +187,11 @@ void save_state(const std::filesystem::path& path, const SolverState& state,
     throw InputError(fmt::format("{}: a state can be saved for method \"im\" only (interaction meshes)", path.string()));
   if (state.scene().source_path.empty())
     throw std::invalid_argument("save_state: the scene was not loaded from a file");
+  // The file restores meshes onto a state rebuilt from the scene file; surfaces that changes
+  // added (add, move) are not in it. A known gap: refuse rather than write a state that lies.
+  if (state.added_surface_count() > 0)
+    throw InputError(fmt::format("{}: a state after an add or move change cannot be saved yet; save "
+                                 "before it, or solve the changed scene", path.string()));
   write_atomically(path, [&](const std::filesystem::path& temp) {
     std::ofstream out(temp, std::ios::binary | std::ios::trunc);
     if (!out) throw std::runtime_error("cannot open '" + temp.string() + "' for writing");

@@ -1,8 +1,10 @@
 #include "solver/dynamic/change_ops.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <stdexcept>
 
+#include "solver/geometry/rotation.hpp"
 #include "solver/photometry/intensity_distribution.hpp"
 #include "solver/shooting/residues.hpp"
 
@@ -223,6 +225,44 @@ ChangeStats apply_change(SolverState& state, const ChangeSpec& change, const Sho
     state.remove_layer(l);
     for (int e : lit_it)
       if (state.layer(e).shots > 0) out.meshes_recomputed += reshoot(state, e);
+    refresh_residues(state);
+  } else if (change.op == "add" || change.op == "move") {
+    std::vector<int> skip;  // layers whose light is gone with their old surfaces (move)
+    if (change.op == "add") {
+      if (change.added_surfaces.empty()) throw std::invalid_argument("add: no surfaces to add");
+      state.add_surfaces(change.added_surfaces, change.added_layer_table, change.added_material_table);
+    } else {
+      const int l = scene.find_layer(change.layer);
+      if (l < 0) throw std::invalid_argument("no layer '" + change.layer + "'");
+      if (!state.layer(l).luminaires.empty())
+        throw std::invalid_argument("move of layer '" + change.layer +
+                                    "' with luminaires: move its surfaces in a layer of their own, aim luminaires with \"aim\"");
+      // move = remove + add (§3.3) of the layer's surfaces, rotated (X, Y, Z about the origin)
+      // and translated as a geometry transform.
+      const Eigen::Matrix3d rotation = rotation_xyz_deg(Vec3(change.values.at(3), change.values.at(4), change.values.at(5)));
+      const Vec3 translation(change.values.at(0), change.values.at(1), change.values.at(2));
+      std::vector<InputSurface> moved;
+      for (int s : state.layer(l).surfaces) {
+        InputSurface copy = scene.surfaces.at(static_cast<std::size_t>(s));
+        for (Vec3& v : copy.vertices) v = rotation * v + translation;
+        for (Polygon& piece : copy.convex_pieces)
+          for (Vec3& v : piece) v = rotation * v + translation;
+        copy.normal = (rotation * copy.normal).normalized();
+        moved.push_back(std::move(copy));
+      }
+      const std::vector<Layer> layer_table = scene.layers;
+      const std::vector<Material> material_table = scene.materials;
+      state.remove_layer(l);
+      state.add_surfaces(moved, layer_table, material_table);
+      skip.push_back(l);
+    }
+    // Every layer that has shot re-shoots: at the new surfaces (the light they receive) and at
+    // the rest (the shadows they cast). Layers that never shot wait for propagation.
+    for (std::size_t e = 0; e < state.layer_count(); ++e) {
+      const int ei = static_cast<int>(e);
+      if (state.layer(ei).shots == 0 || std::find(skip.begin(), skip.end(), ei) != skip.end()) continue;
+      out.meshes_recomputed += reshoot(state, ei);
+    }
     refresh_residues(state);
   } else {
     throw std::invalid_argument("change op '" + change.op + "' is not implemented in this version");

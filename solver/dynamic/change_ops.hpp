@@ -3,15 +3,17 @@
 // concerns, then propagation by further shooting to convergence.
 //  - reflectance, flux: scale IM(L,·) (paper §3.1, "fast changes");
 //  - spectrum, photometry, aim, sun, sky: recompute IM(L,·) of the changed layer (§3.2);
-//  - remove: drop IM(L,·) and the meshes on L, re-shoot the layers that lit L (§3.3).
+//  - remove: drop IM(L,·) and the meshes on L, re-shoot the layers that lit L (§3.3);
+//  - add: new surfaces; every layer that has shot re-shoots (light on them, their shadows);
+//  - move: remove + add of the layer's surfaces, transformed.
 #include "solver/scene/scene.hpp"
 #include "solver/shooting/shooting.hpp"
 #include "solver/stats.hpp"
 
 namespace imrad {
 
-// Applies `change` (validated by io) and propagates. Throws std::invalid_argument for an op
-// this version cannot apply (add, move).
+// Applies `change` (validated by io) and propagates. Throws std::invalid_argument for what
+// this version cannot apply (a move of a layer with luminaires, a colour in a grey state).
 ChangeStats apply_change(SolverState& state, const ChangeSpec& change, const ShootingOptions& options);
 
 }  // namespace imrad

@@ -108,6 +108,11 @@ struct ChangeSpec {
   std::optional<SunSpec> sun;
   std::optional<SkySpec> sky;
   std::string raw_json;  // the entry as written, for ops a later issue implements
+  // "add": the new surfaces (ids unset), their layer and material indices referring to
+  // these tables (the scene's as they stood, plus what the geometry entry defined).
+  std::vector<InputSurface> added_surfaces;
+  std::vector<Layer> added_layer_table;
+  std::vector<Material> added_material_table;
 };
 
 struct Scene {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 #include <tbb/parallel_for.h>
 
@@ -229,6 +230,78 @@ void SolverState::rebuild_ray_caster() {
       for (const Polygon& p : r.pieces) blockers.push_back(p);
   rays_ = make_embree_ray_caster(blockers);
   stats_.memory_bytes.acceleration_structure = rays_->memory_bytes();
+}
+
+std::vector<int> SolverState::add_surfaces(const std::vector<InputSurface>& surfaces,
+                                           const std::vector<Layer>& layer_table,
+                                           const std::vector<Material>& material_table) {
+  const std::size_t old_count = receivers_.size();
+  const std::size_t old_layers = layers_.size();
+  std::vector<int> ids;
+  for (const InputSurface& given : surfaces) {
+    const Layer& layer_def = layer_table.at(static_cast<std::size_t>(given.layer));
+    const Material& m = material_table.at(static_cast<std::size_t>(given.material));
+    if (bands() == 1)
+      for (double v : m.reflectance)
+        if (std::abs(v - m.reflectance.front()) > 1e-12)
+          throw std::invalid_argument("adding a coloured material ('" + m.name +
+                                      "') to a scene solved grey (one band): solve the changed scene from scratch");
+    int l = scene_.find_layer(layer_def.name);
+    if (l < 0) {
+      scene_.layers.push_back(layer_def);
+      layers_.emplace_back();
+      l = static_cast<int>(scene_.layers.size() - 1);
+    }
+    int material = -1;
+    for (std::size_t i = 0; i < scene_.materials.size(); ++i)
+      if (scene_.materials[i].name == m.name) material = static_cast<int>(i);
+    if (material < 0) {
+      scene_.materials.push_back(m);
+      material = static_cast<int>(scene_.materials.size() - 1);
+    }
+    InputSurface s = given;
+    s.id = static_cast<int>(receivers_.size());
+    s.layer = l;
+    s.material = material;
+    ReceiverSurface r;
+    r.surface_id = s.id;
+    r.layer = l;
+    r.normal = s.normal;
+    r.pieces = s.convex_pieces;
+    r.area_m2 = s.area_m2;
+    r.portal = m.portal;
+    r.reflectance = pick_bands(m.reflectance, bands() == 1);
+    r.exitance_lm_m2.assign(static_cast<std::size_t>(bands()), m.portal ? 0.0 : m.exitance_lm_m2);
+    if (m.portal) {
+      for (const Polygon& p : s.convex_pieces) portals_.push_back(PortalOpening{p, s.normal, m.transmittance});
+    } else {
+      LayerRecord& record = layers_[static_cast<std::size_t>(l)];
+      record.surfaces.push_back(s.id);
+      record.reflects = record.reflects || r.reflects();
+      if (r.emits()) {
+        record.source_flux_lm += m.exitance_lm_m2 * s.area_m2;
+        record.sources_shot = false;  // the new emitter's own light is still to be shot
+      }
+    }
+    stats_.convex_pieces += static_cast<int>(s.convex_pieces.size());
+    scene_.surfaces.push_back(std::move(s));
+    receivers_.push_back(std::move(r));
+    ids.push_back(static_cast<int>(receivers_.size() - 1));
+  }
+  // Grow the (layer × surface) tables: new rows for new layers, new columns for new surfaces.
+  std::vector<double> residues(layers_.size() * receivers_.size(), 0.0);
+  for (std::size_t l = 0; l < old_layers; ++l)
+    for (std::size_t s = 0; s < old_count; ++s) residues[l * receivers_.size() + s] = residues_[l * old_count + s];
+  residues_ = std::move(residues);
+  meshes_.resize(layers_.size());
+  residual_.resize(layers_.size());
+  for (auto& per_layer : meshes_) per_layer.resize(receivers_.size());
+  for (auto& per_layer : residual_) per_layer.resize(receivers_.size());
+  added_surfaces_ += static_cast<int>(ids.size());
+  stats_.input_surfaces = static_cast<int>(receivers_.size());
+  stats_.layers = static_cast<int>(layers_.size());
+  rebuild_ray_caster();
+  return ids;
 }
 
 void SolverState::remove_layer(int l) {

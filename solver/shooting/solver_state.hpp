@@ -104,6 +104,15 @@ class SolverState {
   // Takes a layer's surfaces and luminaires out: its meshes, the meshes on its surfaces and
   // their residues are dropped, the BVH is rebuilt without them.
   void remove_layer(int l);
+  // Dynamic change "add" (paper §3.3): appends the surfaces (layer and material indices into
+  // the given tables; layers and materials are matched by name, new ones appended), grows the
+  // meshes, residues and layers, and rebuilds the BVH. Returns the new surface ids. Throws
+  // std::invalid_argument for a coloured material in a state solved grey (one band).
+  std::vector<int> add_surfaces(const std::vector<InputSurface>& surfaces,
+                                const std::vector<Layer>& layer_table,
+                                const std::vector<Material>& material_table);
+  // Surfaces added by dynamic changes since the state was built from its scene.
+  int added_surface_count() const { return added_surfaces_; }
   void rebuild_ray_caster();
 
   // A method other than IM (HR) puts its converged light here; emitter_set(l, true), probes,
@@ -133,7 +142,7 @@ class SolverState {
     return static_cast<std::size_t>(l) * receivers_.size() + static_cast<std::size_t>(s);
   }
 
-  const Scene& scene_;
+  Scene scene_;  // a copy: dynamic changes add surfaces, layers and materials to it
   SolverSettings settings_;
   std::vector<double> weights_;
   std::unique_ptr<RayCaster> rays_;
@@ -149,6 +158,7 @@ class SolverState {
   std::vector<PortalOpening> portals_;
   Stats stats_;
   std::shared_ptr<const SurfaceSolution> surface_solution_;
+  int added_surfaces_ = 0;
 };
 
 // Photometric value Σ w_b x_b of per-band values.

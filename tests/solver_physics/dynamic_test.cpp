@@ -121,6 +121,63 @@ TEST(DynamicChanges, RemoveDropsTheShadowAndMatchesScratch) {
   expect_matches_scratch(before, after, c, false);
 }
 
+// The two table surfaces of office() (surfaces 6 and 7), as an "add" change carries them.
+ChangeSpec add_table_change() {
+  const Scene full = office();
+  ChangeSpec c;
+  c.op = "add";
+  c.layer = "table";
+  c.added_surfaces = {full.surfaces[6], full.surfaces[7]};
+  c.added_layer_table = full.layers;
+  c.added_material_table = full.materials;
+  return c;
+}
+
+TEST(DynamicChanges, AddCastsItsShadowAndMatchesScratch) {
+  Scene before = office();
+  before.surfaces.resize(6);  // no table yet (its layer exists, empty)
+  const Scene after = office();
+  expect_matches_scratch(before, after, add_table_change(), false);
+}
+
+TEST(DynamicChanges, AddInANewLayerWithANewMaterialMatchesScratch) {
+  Scene before = office();
+  before.surfaces.resize(6);  // the table layer stays empty; the new surfaces go elsewhere
+  ChangeSpec c = add_table_change();
+  // A white shelf against the north wall, in a layer and material the scene did not have.
+  Material white{"white", {0.8}, 0.0, false, 1.0};
+  c.added_material_table.push_back(white);
+  c.added_layer_table.push_back(Layer{"shelf"});
+  for (InputSurface& s : c.added_surfaces) {
+    s.layer = static_cast<int>(c.added_layer_table.size() - 1);
+    s.material = static_cast<int>(c.added_material_table.size() - 1);
+  }
+  Scene after = before;
+  after.layers.push_back(Layer{"shelf"});
+  after.materials.push_back(white);
+  for (InputSurface s : c.added_surfaces) {
+    s.id = static_cast<int>(after.surfaces.size());
+    s.layer = static_cast<int>(after.layers.size() - 1);
+    s.material = static_cast<int>(after.materials.size() - 1);
+    after.surfaces.push_back(s);
+  }
+  expect_matches_scratch(before, after, c, false);
+}
+
+TEST(DynamicChanges, MoveRotatesAndTranslatesAndMatchesScratch) {
+  const Scene before = office();
+  // rotate_deg z 90 about the origin, then translate (3.2, 0, 0.3): the table turns a quarter
+  // and moves to x 1.2..2.2, y 1.5..2.5, 0.3 m higher.
+  ChangeSpec c;
+  c.op = "move";
+  c.layer = "table";
+  c.values = {3.2, 0.0, 0.3, 0.0, 0.0, 90.0};
+  Scene after = office();
+  after.surfaces[6] = testing::make_surface(6, testing::rect_z(1.2, 1.5, 2.2, 2.5, 1.05, true), after.surfaces[6].layer, 1);
+  after.surfaces[7] = testing::make_surface(7, testing::rect_z(1.2, 1.5, 2.2, 2.5, 1.049, false), after.surfaces[7].layer, 1);
+  expect_matches_scratch(before, after, c, false);
+}
+
 TEST(DynamicChanges, ASequenceOfMixedChangesMatchesScratch) {
   const Scene before = office();
   Scene after = office();
