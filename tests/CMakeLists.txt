@@ -36,12 +36,55 @@ if(IMRAD_WITH_VTK)
   # The viewer: PVD parsing, camera and colour choices, and off-screen screenshots through the
   # imrad command (those skip without an X display; scripts/test runs them under xvfb-run).
   file(GLOB_RECURSE VIZ_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/viz/*.cpp)
+  # imrad render casts rays with Embree and draws its PNG without X: a fast suite of its own.
+  set(RENDER_TESTS ${VIZ_TESTS})
+  list(FILTER RENDER_TESTS INCLUDE REGEX "/render_[^/]*_test\\.cpp$")
+  list(FILTER VIZ_TESTS EXCLUDE REGEX "/render_[^/]*_test\\.cpp$")
+  imrad_test_suite(imrad_render_tests SOURCES ${RENDER_TESTS}
+                   LIBS imrad_viz imrad_io_write imrad_solver ${VTK_LIBRARIES})
+  if(TARGET imrad_render_tests)
+    vtk_module_autoinit(TARGETS imrad_render_tests MODULES ${VTK_LIBRARIES})
+    target_compile_definitions(imrad_render_tests PRIVATE IMRAD_EXE="$<TARGET_FILE:imrad>")
+    add_dependencies(imrad_render_tests imrad)
+  endif()
   imrad_test_suite(imrad_viz_tests SOURCES ${VIZ_TESTS}
                    LIBS imrad_viz imrad_io_write imrad_solver ${VTK_LIBRARIES} LABEL viz)
   if(TARGET imrad_viz_tests)
     vtk_module_autoinit(TARGETS imrad_viz_tests MODULES ${VTK_LIBRARIES})
     target_compile_definitions(imrad_viz_tests PRIVATE IMRAD_EXE="$<TARGET_FILE:imrad>")
     add_dependencies(imrad_viz_tests imrad)
+  endif()
+
+  # Every output file opened as ParaView opens it (viz/paraview/check_outputs.py): with pvpython
+  # when it is installed, else with python3-vtk9's XML readers (Debian's paraview package
+  # conflicts with libvtk9-dev, docs/paraview.md), so the check always runs.
+  find_program(IMRAD_PVPYTHON pvpython)
+  find_program(IMRAD_VTK_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH)
+  if(IMRAD_PVPYTHON)
+    set(IMRAD_CHECK_PYTHON ${IMRAD_PVPYTHON})
+  else()
+    set(IMRAD_CHECK_PYTHON ${IMRAD_VTK_PYTHON})
+  endif()
+  if(IMRAD_CHECK_PYTHON)
+    set(PARAVIEW_WORK ${CMAKE_CURRENT_BINARY_DIR}/paraview_check)
+    add_test(NAME ParaView.OpensEveryOutputFile
+             COMMAND ${IMRAD_CHECK_PYTHON} ${PROJECT_SOURCE_DIR}/viz/paraview/check_outputs.py
+                     --imrad $<TARGET_FILE:imrad>
+                     --scene ${PROJECT_SOURCE_DIR}/data/scenes/office_downlights.json
+                     --work ${PARAVIEW_WORK} --every 3)
+    set_tests_properties(ParaView.OpensEveryOutputFile PROPERTIES LABELS paraview TIMEOUT 600
+                         FIXTURES_SETUP paraview_output)
+    if(IMRAD_PVPYTHON)
+      add_test(NAME ParaView.FiguresScript
+               COMMAND ${IMRAD_PVPYTHON} ${PROJECT_SOURCE_DIR}/viz/paraview/imrad_figures.py
+                       ${PARAVIEW_WORK}/out --layer downlights -o ${PARAVIEW_WORK}/figures)
+    else()
+      add_test(NAME ParaView.FiguresScript
+               COMMAND ${IMRAD_VTK_PYTHON} -c "import ast, sys; ast.parse(open(sys.argv[1]).read())"
+                       ${PROJECT_SOURCE_DIR}/viz/paraview/imrad_figures.py)
+    endif()
+    set_tests_properties(ParaView.FiguresScript PROPERTIES LABELS paraview TIMEOUT 600
+                         FIXTURES_REQUIRED paraview_output)
   endif()
 
   # End-to-end tests of the imrad command (exit codes, files written, probe accuracy).

@@ -113,4 +113,6 @@ int run_viewer(const ViewOptions& options) {
   return 0;
 }
 
+std::optional<std::string> viewer_unavailable() { return viz::rendering_unavailable(); }
+
 }  // namespace imrad

@@ -26,4 +26,9 @@ struct ViewOptions {
 // written. Bad input (files, array or layer names, step) throws InputError.
 int run_viewer(const ViewOptions& options);
 
+// Empty when a window or a screenshot can be rendered here, else the one line saying why not
+// and what to do (no X display: run under xvfb-run). For callers that would otherwise do
+// long work first (imrad view SCENE.json solves the scene).
+std::optional<std::string> viewer_unavailable();
+
 }  // namespace imrad

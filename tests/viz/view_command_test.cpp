@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <fstream>
 #include <set>
 #include <string>
 
@@ -91,11 +92,44 @@ TEST_F(ViewCommand, UnknownLayerExits2) {
   EXPECT_NE(r.err.find("bulb"), std::string::npos) << r.err;  // the lit layer is listed
 }
 
-TEST_F(ViewCommand, SceneFileAsksForAnOutputFolder) {
-  const RunResult r = viz_test::run_imrad(
-      "view '" + std::string(IMRAD_SOURCE_DIR) + "/data/scenes/occluder.json'", dir_.path());
-  EXPECT_EQ(r.status, 2);
-  EXPECT_EQ(r.err, "imrad view: give an output folder; solve the scene first with imrad solve\n");
+// imrad view SCENE.json solves the scene into a temporary folder (progress on stderr), shows
+// it, and removes the folder.
+TEST_F(ViewCommand, SceneFileIsSolvedFirstThenShown) {
+  SKIP_WITHOUT_DISPLAY();
+  const fs::path png = dir_.path() / "scene.png";
+  const RunResult r = viz_test::run_imrad("view '" + std::string(IMRAD_SOURCE_DIR) +
+                                              "/data/scenes/occluder.json' --screenshot '" +
+                                              png.string() + "' --size 320x200",
+                                          dir_.path());
+  ASSERT_EQ(r.status, 0) << r.err;
+  const Image image = viz_test::read_png(png);
+  EXPECT_EQ(image.width, 320);
+  EXPECT_GT(distinct_colours(image), 20U);
+  // "imrad view: solving SCENE into FOLDER (removed ...)", then the solver's progress.
+  const std::string into = " into ";
+  const std::size_t at = r.err.find(into);
+  ASSERT_EQ(r.err.rfind("imrad view: solving ", 0), 0u) << r.err;
+  ASSERT_NE(at, std::string::npos) << r.err;
+  const std::string folder = r.err.substr(at + into.size(), r.err.find(' ', at + into.size()) - at - into.size());
+  EXPECT_NE(r.err.find("iteration"), std::string::npos) << "progress: " << r.err;
+  EXPECT_NE(r.out.find("result.vtm"), std::string::npos) << r.out;
+  EXPECT_FALSE(folder.empty());
+  EXPECT_FALSE(fs::exists(folder)) << folder << " left behind";
+}
+
+TEST_F(ViewCommand, MissingOrBadSceneFileExits2WithOneLine) {
+  const fs::path bad = dir_.path() / "bad.json";
+  std::ofstream(bad) << "{ \"name\": ";
+  for (const std::string& scene : {(dir_.path() / "missing.json").string(), bad.string()}) {
+    const RunResult r = viz_test::run_imrad("view '" + scene + "' --screenshot '" +
+                                                (dir_.path() / "x.png").string() + "'",
+                                            dir_.path());
+    if (!viz_test::has_display() && r.status == 1) continue;  // the display is checked first
+    EXPECT_EQ(r.status, 2) << scene << ": " << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), scene == bad.string() ? 2 : 1)
+        << "the solving line, then one error line: " << r.err;
+    EXPECT_FALSE(fs::exists(dir_.path() / "x.png"));
+  }
 }
 
 TEST_F(ViewCommand, BadOptionsExit2) {

@@ -25,7 +25,7 @@ namespace imrad::viz_test {
 class ScratchDir {
  public:
   explicit ScratchDir(const std::string& tag) {
-    const testing::TestInfo* info = testing::UnitTest::GetInstance()->current_test_info();
+    const ::testing::TestInfo* info = ::testing::UnitTest::GetInstance()->current_test_info();
     std::string name =
         "imrad_viz_tests-" + std::to_string(static_cast<long>(::getpid())) + "-" + tag;
     if (info != nullptr) name += std::string("-") + info->test_suite_name() + "-" + info->name();

@@ -8,6 +8,7 @@
 #include <limits>
 #include <memory>
 
+#include "solver/geometry/polygon_split.hpp"
 #include "solver/raycast/ray_caster.hpp"
 #include "viz/render/polygon_interpolation.hpp"
 
@@ -16,6 +17,28 @@ namespace {
 
 // Rays that pass through back faces stop after this many (a pixel deep in a maze of walls).
 constexpr int kMaxPassThroughs = 64;
+
+// The cell of polygon p's surface that holds `point` (on p's plane): p itself unless the point
+// lies outside it by more than `tolerance_m`. Embree sees every polygon lifted towards its
+// front, so a grazing ray can meet the lifted neighbour of the cell its true hit point is in
+// (by lift / tan(grazing angle)); interpolating there would extrapolate across a leaf edge,
+// where the solution may jump (a hanging vertex). Falls back to p (extrapolating) when no
+// cell of the surface holds the point.
+std::size_t containing_cell(const RenderSurfaces& surfaces, std::size_t p, const Vec3& point,
+                            double tolerance_m) {
+  const auto holds = [&](std::size_t q) {
+    const Polygon& polygon = surfaces.polygons[q];
+    // Coplanar within float coordinates (a block without surface_id holds many planes).
+    return std::abs(surfaces.normals[q].dot(point - polygon[0])) <= 1e3 * tolerance_m &&
+           contains_point(polygon, surfaces.normals[q], point, tolerance_m) &&
+           surfaces.has_values(q);
+  };
+  if (holds(p) || surfaces.surface_of.size() != surfaces.size()) return p;
+  for (const std::size_t q : surfaces.surface_polygons[surfaces.surface_of[p]]) {
+    if (q != p && holds(q)) return q;
+  }
+  return p;
+}
 
 }  // namespace
 
@@ -32,6 +55,7 @@ LuminanceImage render_luminance(const RenderSurfaces& surfaces, const PinholeCam
   // is hit first; Embree's float vertices are good to ~1e-7 of the scene's size. Hit points
   // are then put back on the true plane, so values are not shifted.
   const double lift_m = 1e-5 * std::max(diameter, 1e-3);
+  const double inside_m = 1e-9 * std::max(diameter, 1e-3);  // "in a cell", for hit points
   std::vector<Polygon> lifted(surfaces.polygons);
   for (std::size_t p = 0; p < lifted.size(); ++p) {
     for (Vec3& v : lifted[p]) v += lift_m * surfaces.normals[p];
@@ -83,8 +107,9 @@ LuminanceImage render_luminance(const RenderSurfaces& surfaces, const PinholeCam
         double t = normal.dot(polygon[0] - eye) / facing;
         if (!std::isfinite(t) || t <= 0.0) t = hit.t;
         const Vec3 point = eye + t * direction;
-        image.values[pixel] =
-            static_cast<float>(interpolate_on_polygon(polygon, normal, surfaces.values_of(p), point));
+        const std::size_t cell = containing_cell(surfaces, p, point, inside_m);
+        image.values[pixel] = static_cast<float>(interpolate_on_polygon(
+            surfaces.polygons[cell], surfaces.normals[cell], surfaces.values_of(cell), point));
         image.kinds[pixel] = PixelKind::surface;
       }
     }

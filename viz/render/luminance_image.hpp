@@ -28,8 +28,9 @@ struct LuminanceImage {
 
 struct RenderSettings {
   // Let rays pass through back faces, as the viewer's culling does, so a preset camera outside
-  // a closed room sees into it. Off: a back face is a black (0) pixel.
-  bool cull_back_faces = false;
+  // a closed room sees into it (the default: surfaces are one-sided, SPEC.md §1). Off: a back
+  // face is a black (0) pixel.
+  bool cull_back_faces = true;
 };
 
 LuminanceImage render_luminance(const RenderSurfaces& surfaces, const PinholeCamera& camera,

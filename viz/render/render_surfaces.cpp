@@ -1,16 +1,25 @@
 #include "viz/render/render_surfaces.hpp"
 
 #include <vtkCell.h>
+#include <vtkCellData.h>
 #include <vtkDataArray.h>
 #include <vtkDataSet.h>
 #include <vtkIdList.h>
 #include <vtkNew.h>
 
+#include <cmath>
+#include <map>
+#include <utility>
+
 #include "viz/internal/multiblock_file.hpp"
 
 namespace imrad {
 
-void RenderSurfaces::add(Polygon polygon, std::span<const double> vertex_values) {
+void RenderSurfaces::add(Polygon polygon, std::span<const double> vertex_values,
+                         std::size_t surface) {
+  if (surface_polygons.size() <= surface) surface_polygons.resize(surface + 1);
+  surface_polygons[surface].push_back(polygons.size());
+  surface_of.push_back(surface);
   for (const Vec3& p : polygon) {
     if (bounds.valid()) {
       bounds.min = bounds.min.cwiseMin(p);
@@ -37,9 +46,11 @@ RenderInput load_render_input(const std::filesystem::path& vtm_path,
   vtkNew<vtkIdList> ids;
   Polygon polygon;
   std::vector<double> vertex_values;
-  for (const viz::Block& block : file.blocks) {
-    vtkDataSet* data = block.data;
+  std::map<std::pair<std::size_t, long long>, std::size_t> surface_index;  // (block, id) → index
+  for (std::size_t b = 0; b < file.blocks.size(); ++b) {
+    vtkDataSet* data = file.blocks[b].data;
     vtkDataArray* values = viz::find_array(data, input.array);
+    vtkDataArray* surface_ids = data->GetCellData()->GetArray("surface_id");
     for (vtkIdType c = 0; c < data->GetNumberOfCells(); ++c) {
       data->GetCellPoints(c, ids);
       polygon.clear();
@@ -56,7 +67,9 @@ RenderInput load_render_input(const std::filesystem::path& vtm_path,
         continue;
       }
       if (values == nullptr) ++input.cells_without_array;
-      input.surfaces.add(polygon, vertex_values);
+      const auto id = surface_ids != nullptr ? std::llround(surface_ids->GetComponent(c, 0)) : -1LL;
+      const auto [entry, added] = surface_index.try_emplace({b, id}, surface_index.size());
+      input.surfaces.add(polygon, vertex_values, entry->second);
     }
   }
   return input;

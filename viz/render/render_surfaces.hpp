@@ -21,10 +21,17 @@ struct RenderSurfaces {
   // means its block lacks the array.
   std::vector<std::size_t> offsets{0};
   std::vector<double> values;
+  // The input surface each polygon is a cell of (its block and `surface_id`; the block alone
+  // when the file has no surface_id), and the polygons of each: a ray's hit point is looked
+  // up among its surface's cells when it falls outside the cell Embree reported (grazing rays
+  // and the caster's lift, luminance_image.cpp).
+  std::vector<std::size_t> surface_of;
+  std::vector<std::vector<std::size_t>> surface_polygons;
   Bounds3 bounds{Vec3::Constant(1.0), Vec3::Constant(-1.0)};  // invalid while empty
 
-  // Appends one polygon; vertex_values empty when it has no array.
-  void add(Polygon polygon, std::span<const double> vertex_values);
+  // Appends one polygon of surface `surface` (an index into surface_polygons, grown as
+  // needed); vertex_values empty when it has no array.
+  void add(Polygon polygon, std::span<const double> vertex_values, std::size_t surface = 0);
   std::size_t size() const { return polygons.size(); }
   bool has_values(std::size_t p) const { return offsets[p + 1] > offsets[p]; }
   std::span<const double> values_of(std::size_t p) const {

@@ -18,7 +18,7 @@ struct RenderOptions {
   std::optional<std::string> array;  // default L_cd_m2
   bool log_scale = false;            // of the false colours only
   std::optional<ColorRange> range;   // of the false colours; default the picture's own
-  bool cull_back_faces = false;      // rays pass through back faces (see luminance_image.hpp)
+  bool cull_back_faces = true;       // rays pass through back faces (see luminance_image.hpp)
   int width = 1600, height = 1000;
   CameraSpec camera;
   std::optional<int> step;  // index into solve.pvd; default result.vtm (the last state)
