@@ -8,6 +8,7 @@
 #include <cmath>
 #include <fstream>
 #include <sstream>
+#include <unordered_map>
 
 #include "apps/bench_report.hpp"
 #include "apps/commands.hpp"
@@ -58,8 +59,9 @@ std::vector<double> parse_list(const std::string& text, const std::string& optio
   return out;
 }
 
-// reference.csv: x,y,z,nx,ny,nz,E_total,E_total_stderr,paths, one row per point, in order.
-// Reused when it holds exactly these points (same scene, same point counts).
+// reference.csv: x,y,z,nx,ny,nz,E_total,E_total_stderr,paths, one row per point. Reused when
+// it holds every one of these points (same position and normal to 1 µm): a sweep with other
+// thresholds or methods, or fewer points, needs no new paths.
 std::optional<std::vector<double>> cached_reference(const std::filesystem::path& path,
                                                     const std::vector<ProbePoint>& points,
                                                     std::vector<double>& stderr_lux) {
@@ -67,21 +69,27 @@ std::optional<std::vector<double>> cached_reference(const std::filesystem::path&
   if (!in) return std::nullopt;
   std::string line;
   std::getline(in, line);
-  std::vector<double> values;
-  stderr_lux.clear();
-  for (const ProbePoint& p : points) {
-    if (!std::getline(in, line)) return std::nullopt;
+  // Keyed by position and normal rounded to 1 µm.
+  const auto key = [](const Vec3& q, const Vec3& n) {
+    return fmt::format("{:.6f},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f}", q.x(), q.y(), q.z(), n.x(), n.y(), n.z());
+  };
+  std::unordered_map<std::string, std::pair<double, double>> rows;
+  while (std::getline(in, line)) {
     std::vector<double> row;
     std::stringstream fields(line);
     std::string f;
     while (std::getline(fields, f, ',')) row.push_back(std::strtod(f.c_str(), nullptr));
     if (row.size() < 8) return std::nullopt;
-    const Vec3 q(row[0], row[1], row[2]), n(row[3], row[4], row[5]);
-    if ((q - p.position).norm() > 1e-6 || (n - p.normal).norm() > 1e-6) return std::nullopt;
-    values.push_back(row[6]);
-    stderr_lux.push_back(row[7]);
+    rows[key(Vec3(row[0], row[1], row[2]), Vec3(row[3], row[4], row[5]))] = {row[6], row[7]};
   }
-  if (std::getline(in, line) && !line.empty()) return std::nullopt;
+  std::vector<double> values;
+  stderr_lux.clear();
+  for (const ProbePoint& p : points) {
+    const auto found = rows.find(key(p.position, p.normal));
+    if (found == rows.end()) return std::nullopt;
+    values.push_back(found->second.first);
+    stderr_lux.push_back(found->second.second);
+  }
   return values;
 }
 

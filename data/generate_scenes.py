@@ -153,7 +153,10 @@ def main_daylight():
         {"op": "scale_flux", "layer": "panels", "factor": 0.5},
         {"op": "set_photometry", "luminaire": "P1", "photometry": "../photometry/wallwasher_asym.ies"},
         {"op": "set_sun", "altitude_deg": 3},
+        {"op": "move", "layer": "table", "translate": [0.6, 0.3, 0]},
         {"op": "remove", "layer": "table"},
+        {"op": "add", "geometry": {"box": {"min": [0.3, 2.6, 0.0], "max": [1.1, 3.3, 1.2]},
+                                   "layer": "cabinet", "material": "wood"}},
     ]
     write("daylit_office_changes", changed)
     # Daylight factor: the CIE overcast sky alone, through the same windows.

@@ -24,6 +24,22 @@ double inside_margin(const Polygon& poly, const Vec3& n, const Vec3& p) {
 
 }  // namespace
 
+namespace {
+
+// A point of a face pressed against another (a table leg's foot on the floor): some other
+// active piece lies in the same plane, faces the other way and contains it. No light reaches
+// such a face; the solver knows, a path from it escapes below the floor.
+bool on_contact_face(const SolverState& state, const ReceiverSurface& self, const Vec3& p) {
+  for (const ReceiverSurface& r : state.receivers()) {
+    if (&r == &self || !r.active() || r.normal.dot(self.normal) > -0.999999) continue;
+    for (const Polygon& piece : r.pieces)
+      if (std::abs((p - piece[0]).dot(r.normal)) < 1e-6 && inside_margin(piece, r.normal, p) > 0.0) return true;
+  }
+  return false;
+}
+
+}  // namespace
+
 std::vector<SurfacePoint> surface_points(const SolverState& state, int target_count) {
   double area_m2 = 0.0;
   for (const ReceiverSurface& r : state.receivers())
@@ -52,11 +68,12 @@ std::vector<SurfacePoint> surface_points(const SolverState& state, int target_co
       for (double a = u0 + 0.5 * spacing_m; a < u1; a += spacing_m)
         for (double b = v0 + 0.5 * spacing_m; b < v1; b += spacing_m) {
           const Vec3 p = a * u + b * v + plane * r.normal;
-          if (inside_margin(piece, r.normal, p) < 0.05 * spacing_m) continue;
+          if (inside_margin(piece, r.normal, p) < 0.05 * spacing_m || on_contact_face(state, r, p)) continue;
           out.push_back(SurfacePoint{ProbePoint{p, r.normal}, r.surface_id});
         }
-      if (out.size() == before && polygon_area(piece) > 0.0)  // small piece: its centroid
-        out.push_back(SurfacePoint{ProbePoint{polygon_centroid(piece), r.normal}, r.surface_id});
+      const Vec3 centroid = polygon_centroid(piece);
+      if (out.size() == before && polygon_area(piece) > 0.0 && !on_contact_face(state, r, centroid))
+        out.push_back(SurfacePoint{ProbePoint{centroid, r.normal}, r.surface_id});  // small piece
     }
   }
   return out;

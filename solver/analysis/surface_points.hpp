@@ -15,7 +15,8 @@ struct SurfacePoint {
 };
 
 // About `target_count` points in all, spread in proportion to area (at least one per surface
-// piece larger than the spacing), each at least 5% of the spacing inside its piece.
+// piece), each at least 5% of the spacing inside its piece; none on a face pressed against
+// another (same plane, facing it: no light reaches it).
 std::vector<SurfacePoint> surface_points(const SolverState& state, int target_count);
 
 // The value of point array `array` of `result` at each point, interpolated linearly (fan of

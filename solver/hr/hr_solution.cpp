@@ -220,13 +220,16 @@ MultiBlockResult HrSolution::mesh_blocks(const SolverState& state) const {
       }
       block.cell_offsets.push_back(static_cast<int>(block.connectivity.size()));
       array(block.cell_arrays, "surface_id", true).values.push_back(node.surface);
+      array(block.cell_arrays, "layer_id", true)
+          .values.push_back(state.receivers()[static_cast<std::size_t>(node.surface)].layer);
       array(block.cell_arrays, "depth", true).values.push_back(node.depth);
       array(block.cell_arrays, "area_m2").values.push_back(node.area_m2);
+      array(block.cell_arrays, "samples", true).values.push_back(0);  // HR keeps no extra samples
       array(block.cell_arrays, "links", true).values.push_back(count[n]);
     }
     if (block.cell_offsets.size() == 1) {
       array(block.point_arrays, "E_" + name);
-      for (const char* n : {"surface_id", "depth", "links"}) array(block.cell_arrays, n, true);
+      for (const char* n : {"surface_id", "layer_id", "depth", "samples", "links"}) array(block.cell_arrays, n, true);
       array(block.cell_arrays, "area_m2");
     }
     result.blocks.push_back(std::move(block));

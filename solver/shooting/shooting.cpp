@@ -258,6 +258,7 @@ void update_mesh_stats(SolverState& state) {
       if (m == nullptr) continue;
       auto& per = stats.per_layer[state.scene().layers[layer].name];
       per["shots"] = state.layer(static_cast<int>(layer)).shots;
+      per["source_flux_lm"] = state.layer(static_cast<int>(layer)).source_flux_lm;  // its own emission
       per["patches"] += static_cast<double>(m->nodes().size());
       per["leaf_patches"] += static_cast<double>(m->leaf_count());
       per["sample_points"] += static_cast<double>(m->sample_points());
