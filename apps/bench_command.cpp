@@ -238,22 +238,26 @@ int run_bench(const BenchArgs& args) {
     if (auto why = plot_unavailable()) {
       printer.message("bench: " + *why + " (bench.csv is written)");
     } else {
-      PlotSpec spec;
-      spec.title = "imrad bench: " + scene.name;
-      spec.x_title = "RMS relative error on the surfaces (%)";
-      spec.y_title = "run time (s)";
-      for (const std::string& method : methods) {
-        PlotCurve curve;
-        curve.name = method == "im" ? "IM (interaction meshes)" : "HR (hierarchical radiosity)";
-        for (const BenchRun& r : runs)
-          if (r.method == method) {
-            curve.x.push_back(r.surfaces.rms_pct);
-            curve.y.push_back(r.wall_s);
-          }
-        spec.curves.push_back(std::move(curve));
+      for (const bool grids : {false, true}) {
+        if (grids && points.grid.empty()) continue;
+        PlotSpec spec;
+        spec.title = "imrad bench: " + scene.name + (grids ? " (grids)" : " (surfaces)");
+        spec.x_title = grids ? "RMS relative error at the grid points (%)" : "RMS relative error on the surfaces (%)";
+        spec.y_title = "run time (s)";
+        for (const std::string& method : methods) {
+          PlotCurve curve;
+          curve.name = method == "im" ? "IM (interaction meshes)" : "HR (hierarchical radiosity)";
+          for (const BenchRun& r : runs)
+            if (r.method == method) {
+              curve.x.push_back(grids ? r.grids.rms_pct : r.surfaces.rms_pct);
+              curve.y.push_back(r.wall_s);
+            }
+          spec.curves.push_back(std::move(curve));
+        }
+        const auto png = out / (grids ? "bench_grids.png" : "bench.png");
+        write_log_log_plot(spec, png);
+        printer.message("bench: wrote " + png.string());
       }
-      write_log_log_plot(spec, out / "bench.png");
-      printer.message("bench: wrote " + (out / "bench.png").string());
     }
   }
   return 0;

@@ -32,20 +32,24 @@ struct AtError {
   double wall_s = 0.0, memory_bytes = 0.0, threshold = 0.0;
 };
 
-// Walks the sweep (thresholds falling) to the first run whose surface RMS error is at most
-// the target and interpolates log time and log memory against log error with the run before.
-AtError at_error(const std::vector<const BenchRun*>& sweep, double target_pct) {
+using ErrorOf = double (*)(const BenchRun&);
+double surface_rms(const BenchRun& r) { return r.surfaces.rms_pct; }
+double grid_rms(const BenchRun& r) { return r.grids.rms_pct; }
+
+// Walks the sweep (thresholds falling) to the first run whose RMS error is at most the
+// target and interpolates log time and log memory against log error with the run before.
+AtError at_error(const std::vector<const BenchRun*>& sweep, double target_pct, ErrorOf error_of) {
   AtError out;
   for (std::size_t i = 0; i < sweep.size(); ++i) {
     const BenchRun& b = *sweep[i];
-    if (b.surfaces.rms_pct > target_pct) continue;
+    if (error_of(b) > target_pct) continue;
     out.found = true;
     out.wall_s = b.wall_s;
     out.memory_bytes = static_cast<double>(structure_bytes(b.stats));
     out.threshold = b.threshold;
     if (i == 0) return out;  // already below at the coarsest threshold
     const BenchRun& a = *sweep[i - 1];
-    const double ea = std::log(a.surfaces.rms_pct), eb = std::log(std::max(b.surfaces.rms_pct, 1e-12));
+    const double ea = std::log(error_of(a)), eb = std::log(std::max(error_of(b), 1e-12));
     if (!(ea > eb)) return out;
     const double f = (ea - std::log(target_pct)) / (ea - eb);
     const auto lerp_log = [f](double x, double y) {
@@ -108,17 +112,22 @@ std::string equal_error_summary(const std::vector<BenchRun>& runs, const std::ve
   for (auto& [method, sweep] : sweeps)
     std::sort(sweep.begin(), sweep.end(), [](const BenchRun* a, const BenchRun* b) { return a->threshold > b->threshold; });
   std::string out;
+  for (const auto& [where, error_of] : {std::pair<const char*, ErrorOf>{"the surfaces (result.vtm)", surface_rms},
+                                        std::pair<const char*, ErrorOf>{"the grids (gathered)", grid_rms}})
   for (const double target : targets_pct) {
-    out += fmt::format("at {}% RMS error on the surfaces:\n", target);
+    out += fmt::format("at {}% RMS error on {}:\n", target, where);
     std::map<std::string, AtError> at;
     for (const std::string& method : methods_of(runs)) {
-      at[method] = at_error(sweeps[method], target);
+      at[method] = at_error(sweeps[method], target, error_of);
       const AtError& a = at[method];
       if (a.found)
         out += fmt::format("  {:<3} {:9.3f} s  {:9.2f} MiB (structures)  threshold ~{:.3g}\n", method,
                            a.wall_s, a.memory_bytes / (1024.0 * 1024.0), a.threshold);
-      else
-        out += fmt::format("  {:<3} not reached in this sweep\n", method);
+      else {
+        double best = 1e300;
+        for (const BenchRun* r : sweeps[method]) best = std::min(best, error_of(*r));
+        out += fmt::format("  {:<3} not reached in this sweep (best {:.3g}%)\n", method, best);
+      }
     }
     if (at.count("im") && at.count("hr") && at["im"].found && at["hr"].found)
       out += fmt::format("  HR / IM: time {:.2f}x, memory {:.2f}x\n", at["hr"].wall_s / at["im"].wall_s,

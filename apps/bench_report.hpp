@@ -32,7 +32,8 @@ ErrorSummary compare_to_reference(const std::vector<double>& values, const std::
 void write_bench_csv(const std::vector<BenchRun>& runs, const std::filesystem::path& path);
 
 // Per method, run time and memory interpolated (log–log, along its threshold sweep) at the
-// first crossing of each target error, and the ratios HR / IM: the benchmark's verdict.
+// first crossing of each target error, on the surfaces and on the grids, and the ratios
+// HR / IM: the benchmark's verdict.
 std::string equal_error_summary(const std::vector<BenchRun>& runs, const std::vector<double>& targets_pct);
 
 // The seed paper's Results table: per method, time, patches, links, sample points,

@@ -1,6 +1,6 @@
 #pragma once
 // A solved state saved to a file and loaded back (`imrad solve --save-state`, `imrad change`):
-// binary, versioned, little-endian (docs/state-file.md). Loading reads the scene again from
+// binary, versioned, little-endian (docs/dynamic.md). Loading reads the scene again from
 // the path the state names, checks it is the scene the state was solved for, rebuilds what
 // follows from the scene (receivers, BVH, portals) and restores everything the solve and the
 // changes so far modified, bit for bit: a change applied to a loaded state gives what it gives

@@ -1,5 +1,5 @@
 #pragma once
-// io-private: the parts of a solver state as the state file holds them (docs/state-file.md).
+// io-private: the parts of a solver state as the state file holds them (docs/dynamic.md).
 // Readers check what they read against the state being restored and call in.corrupt() on
 // anything inconsistent, so a damaged file never reaches the solver.
 #include <memory>
