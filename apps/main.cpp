@@ -118,6 +118,9 @@ int main(int argc, char** argv) {
   view_cmd->add_option("--camera", view.camera,
                        "fit|top|front|iso|pos=x,y,z:target=x,y,z:up=x,y,z:fov=deg");
   view_cmd->add_option("--step", view.step, "time step of solve.pvd (0-based)");
+  view_cmd->add_flag("--live", view.live,
+                     "SCENE.json only: keep the solved state and change it in the window "
+                     "(sun, dimming, reflectance, hiding layers)");
 
   imrad::RenderArgs render;
   CLI::App* render_cmd =

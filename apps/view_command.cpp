@@ -1,5 +1,6 @@
 #include "apps/view_command.hpp"
 
+#include <tbb/global_control.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -12,8 +13,13 @@
 #include <system_error>
 
 #include "apps/commands.hpp"
+#include "apps/progress_printer.hpp"
 #include "io/input_error.hpp"
+#include "io/scene/scene_loader.hpp"
+#include "solver/shooting/shooting.hpp"
+#include "solver/shooting/solver_state.hpp"
 #include "viz/camera_preset.hpp"
+#include "viz/live_viewer.hpp"
 #include "viz/viewer.hpp"
 
 namespace imrad {
@@ -73,6 +79,38 @@ ViewOptions view_options(const ViewArgs& args, const std::filesystem::path& inpu
   return options;
 }
 
+// imrad view SCENE.json --live: solved here (as imrad solve, with the scene's changes) into a
+// state the viewer keeps and changes; nothing is written but the viewer's scratch files.
+int view_live(const ViewArgs& args) {
+  if (args.step) throw InputError("--step: a live view shows the state as it is now");  // before solving
+  const Scene scene = load_scene(args.input);
+  const SolverSettings& settings = scene.solver;
+  if (settings.method != "im") {
+    throw InputError(args.input + ": --live needs solver.method \"im\" (dynamic changes work on "
+                     "interaction meshes), not \"" + settings.method + "\"");
+  }
+  std::unique_ptr<tbb::global_control> threads;
+  if (settings.threads > 0) {
+    threads = std::make_unique<tbb::global_control>(
+        tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(settings.threads));
+  }
+  std::cerr << "imrad view: solving " << args.input << " in memory (--live)\n";
+  auto state = std::make_unique<SolverState>(scene, settings);
+  ShootingOptions options;
+  {
+    ProgressPrinter printer(false);
+    options.progress = printer.callback();
+    solve(*state, options);
+    const std::string failure = apply_changes(*state, scene.changes, options, printer, nullptr);
+    if (!failure.empty()) {
+      std::cerr << "imrad: solver failure: " << failure << "\n";
+      return 1;
+    }
+  }
+  options.progress = nullptr;  // live changes report in the window
+  return run_live_viewer(view_options(args, args.input), std::move(state), options);
+}
+
 // imrad view SCENE.json: solves the scene (progress on stderr) into a temporary folder, views
 // it, and removes the folder.
 int view_scene_file(const ViewArgs& args) {
@@ -83,6 +121,7 @@ int view_scene_file(const ViewArgs& args) {
     std::cerr << *problem << "\n";  // nothing to show the result on: do not solve for nothing
     return 1;
   }
+  if (args.live) return view_live(args);
   const TemporaryFolder folder;
   std::cerr << "imrad view: solving " << args.input << " into " << folder.path().string()
             << " (removed afterwards; imrad solve -o OUTDIR keeps a result)\n";
@@ -96,6 +135,10 @@ int view_scene_file(const ViewArgs& args) {
 }  // namespace
 
 int run_view(const ViewArgs& args) {
+  if (args.live && std::filesystem::path(args.input).extension() != ".json") {
+    throw InputError("--live: " + args.input + ": expected a SCENE.json (the viewer solves it and "
+                     "keeps the state to change)");
+  }
   if (std::filesystem::path(args.input).extension() == ".json") return view_scene_file(args);
   return run_viewer(view_options(args, args.input));
 }

@@ -14,6 +14,7 @@ struct ViewArgs {
   std::string size = "1600x1000";  // WxH in pixels
   std::string camera = "fit";      // fit|top|front|iso|pos=x,y,z:target=x,y,z[:up=..][:fov=..]
   std::optional<int> step;
+  bool live = false;  // SCENE.json solved in memory, changed live in the window
 };
 
 // Returns the exit status; InputError (bad names, files, --size, --camera) escapes to main.

@@ -46,7 +46,7 @@ void on_render_start(vtkObject* /*caller*/, unsigned long /*event*/, void* clien
 
 ViewScene::ViewScene(const MultiblockFile& result, const std::vector<vtkDataSet*>& wire_meshes,
                      const SceneSettings& settings)
-    : result_(result),
+    : result_(&result),
       settings_(settings),
       bounds_(result.bounds()),
       scene_(vtkSmartPointer<vtkRenderer>::New()),
@@ -58,23 +58,7 @@ ViewScene::ViewScene(const MultiblockFile& result, const std::vector<vtkDataSet*
   legend_->SetBackground(kBackground[0], kBackground[1], kBackground[2]);
   legend_->InteractiveOff();
 
-  for (const Block& block : result.blocks) {
-    auto mapper = vtkSmartPointer<vtkDataSetMapper>::New();
-    mapper->SetInputData(block.data);
-    mapper->SetLookupTable(table_);
-    mapper->UseLookupTableScalarRangeOn();
-    mapper->SetColorModeToMapScalars();
-    mapper->InterpolateScalarsBeforeMappingOn();  // exact colours between vertices, log too
-    auto actor = vtkSmartPointer<vtkActor>::New();
-    actor->SetMapper(mapper);
-    // Flat colours: the pixel shows the value, not the value times a shading term.
-    actor->GetProperty()->SetAmbient(1.0);
-    actor->GetProperty()->SetDiffuse(0.0);
-    actor->GetProperty()->SetSpecular(0.0);
-    scene_->AddActor(actor);
-    mappers_.push_back(mapper);
-    surfaces_.push_back(actor);
-  }
+  add_block_actors();
 
   outlines_ = std::make_unique<FacingOutlines>(wire_meshes);
   auto line_mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
@@ -112,6 +96,41 @@ ViewScene::ViewScene(const MultiblockFile& result, const std::vector<vtkDataSet*
   apply_color();
   set_wireframe(settings_.wireframe);
   set_culling(settings_.culling);
+}
+
+void ViewScene::add_block_actors() {
+  for (const Block& block : result_->blocks) {
+    auto mapper = vtkSmartPointer<vtkDataSetMapper>::New();
+    mapper->SetInputData(block.data);
+    mapper->SetLookupTable(table_);
+    mapper->UseLookupTableScalarRangeOn();
+    mapper->SetColorModeToMapScalars();
+    mapper->InterpolateScalarsBeforeMappingOn();  // exact colours between vertices, log too
+    auto actor = vtkSmartPointer<vtkActor>::New();
+    actor->SetMapper(mapper);
+    // Flat colours: the pixel shows the value, not the value times a shading term.
+    actor->GetProperty()->SetAmbient(1.0);
+    actor->GetProperty()->SetDiffuse(0.0);
+    actor->GetProperty()->SetSpecular(0.0);
+    scene_->AddActor(actor);
+    mappers_.push_back(mapper);
+    surfaces_.push_back(actor);
+  }
+}
+
+void ViewScene::set_result(const MultiblockFile& result, const std::vector<vtkDataSet*>& wire_meshes) {
+  for (const auto& actor : surfaces_) scene_->RemoveActor(actor);
+  surfaces_.clear();
+  mappers_.clear();
+  result_ = &result;  // bounds_ stay: 'r' frames the scene as first shown
+  add_block_actors();
+  outlines_ = std::make_unique<FacingOutlines>(wire_meshes);
+  if (auto* mapper = vtkPolyDataMapper::SafeDownCast(lines_->GetMapper())) {
+    mapper->SetInputData(outlines_->output());
+  }
+  outlines_camera_time_ = 0;
+  set_culling(settings_.culling);
+  apply_color();
 }
 
 ViewScene::~ViewScene() {
@@ -165,13 +184,13 @@ void ViewScene::set_culling(bool on) {
 }
 
 void ViewScene::apply_color() {
-  range_ = color_range(result_.stats(settings_.color), settings_.log_scale);
+  range_ = color_range(result_->stats(settings_.color), settings_.log_scale);
   table_->SetScale(settings_.log_scale ? VTK_SCALE_LOG10 : VTK_SCALE_LINEAR);
   table_->SetRange(range_.lo, range_.hi);
   table_->Build();
   for (std::size_t i = 0; i < mappers_.size(); ++i) {
     vtkDataSetMapper* mapper = mappers_[i];
-    if (find_array(result_.blocks[i].data, settings_.color) == nullptr) {
+    if (find_array(result_->blocks[i].data, settings_.color) == nullptr) {
       mapper->ScalarVisibilityOff();  // this block lacks the array: plain grey
       surfaces_[i]->GetProperty()->SetColor(kNoDataGrey[0], kNoDataGrey[1], kNoDataGrey[2]);
       continue;

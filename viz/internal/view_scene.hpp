@@ -39,6 +39,11 @@ class ViewScene {
   ViewScene(const ViewScene&) = delete;
   ViewScene& operator=(const ViewScene&) = delete;
 
+  // Shows another result in place of the current one (imrad view --live): same camera,
+  // colour choice, switches and bounds; the range follows the new values. `result` must
+  // outlive the scene or the next call.
+  void set_result(const MultiblockFile& result, const std::vector<vtkDataSet*>& wire_meshes);
+
   void attach(vtkRenderWindow* window);
   // Scales text and line widths for a window rendered at `scale` times the final size.
   void set_pixel_scale(int scale);
@@ -63,8 +68,9 @@ class ViewScene {
 
  private:
   void apply_color();
+  void add_block_actors();
 
-  const MultiblockFile& result_;
+  const MultiblockFile* result_;
   SceneSettings settings_;
   ColorRange range_;
   Bounds3 bounds_;

@@ -83,6 +83,10 @@ bool ViewerKeys::press(char key) {
   return true;
 }
 
+void ViewerKeys::add_help(const std::string& lines) {
+  help_->SetInput((std::string(kKeyHelp) + "\n" + lines).c_str());
+}
+
 std::string ViewerKeys::status_text() const {
   const SceneSettings& s = scene_.settings();
   return title_ + "   " + scene_.describe_color() + "   lines " + (s.wireframe ? "on" : "off") +

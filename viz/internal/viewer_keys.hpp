@@ -29,6 +29,10 @@ class ViewerKeys {
   vtkTextActor* help() const { return help_; }
   vtkTextActor* status() const { return status_; }
   std::string status_text() const;
+  // After the scene changed from outside (a live result): the range on the status line.
+  void refresh_status() { update_status(); }
+  // More lines under the key help (the live controls' keys).
+  void add_help(const std::string& lines);
 
  private:
   void update_status();

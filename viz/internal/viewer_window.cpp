@@ -9,6 +9,7 @@
 
 #include <functional>
 
+#include "viz/internal/live_controls.hpp"
 #include "viz/internal/viewer_keys.hpp"
 
 namespace imrad::viz {
@@ -40,9 +41,25 @@ void on_resize(vtkObject* caller, unsigned long /*event*/, void* client, void* /
   static_cast<ViewScene*>(client)->update_layout(window->GetSize()[0]);
 }
 
+constexpr unsigned long kLivePollMs = 100;
+
+struct LiveTimer {
+  LiveControls* live;
+  ViewerKeys* keys;
+  vtkRenderWindow* window;
+};
+
+void on_timer(vtkObject* /*caller*/, unsigned long /*event*/, void* client, void* /*data*/) {
+  auto* timer = static_cast<LiveTimer*>(client);
+  if (timer->live->poll()) {
+    timer->keys->refresh_status();  // the range follows the new result
+    timer->window->Render();
+  }
+}
+
 }  // namespace
 
-void run_window(ViewScene& scene, const WindowSetup& setup) {
+void run_window(ViewScene& scene, const WindowSetup& setup, LiveControls* live) {
   vtkNew<vtkRenderWindow> window;
   window->SetSize(setup.width, setup.height);
   window->SetWindowName(("imrad view: " + setup.title).c_str());
@@ -56,6 +73,10 @@ void run_window(ViewScene& scene, const WindowSetup& setup) {
   });
   scene.scene_renderer()->AddActor2D(keys.help());
   scene.scene_renderer()->AddActor2D(keys.status());
+  if (live != nullptr) {
+    keys.add_help(kLiveKeyHelp);
+    scene.scene_renderer()->AddActor2D(live->overlay());
+  }
 
   vtkNew<vtkCallbackCommand> resize;
   resize->SetClientData(&scene);
@@ -64,15 +85,28 @@ void run_window(ViewScene& scene, const WindowSetup& setup) {
 
   vtkNew<ViewerStyle> style;
   style->on_key = [&](char key) {
-    if (keys.press(key)) window->Render();
+    if ((live != nullptr && live->press(key)) || keys.press(key)) window->Render();
   };
   vtkNew<vtkRenderWindowInteractor> interactor;
   interactor->SetRenderWindow(window);
   interactor->SetInteractorStyle(style);
   style->SetDefaultRenderer(scene.scene_renderer());
   interactor->Initialize();
+  LiveTimer timer{live, &keys, window};
+  vtkNew<vtkCallbackCommand> poll;
+  if (live != nullptr) {
+    live->attach(interactor, scene.scene_renderer());
+    poll->SetClientData(&timer);
+    poll->SetCallback(on_timer);
+    interactor->AddObserver(vtkCommand::TimerEvent, poll);
+    interactor->CreateRepeatingTimer(kLivePollMs);
+  }
   window->Render();
   interactor->Start();
+  if (live != nullptr) {
+    interactor->RemoveObserver(poll);
+    live->detach();  // the slider goes before the interactor
+  }
 }
 
 }  // namespace imrad::viz

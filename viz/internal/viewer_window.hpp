@@ -16,7 +16,10 @@ struct WindowSetup {
   std::string title;               // window title and the status line's file name
 };
 
-// Returns when the user presses 'q' or closes the window.
-void run_window(ViewScene& scene, const WindowSetup& setup);
+class LiveControls;
+
+// Returns when the user presses 'q' or closes the window. With `live` (imrad view --live) its
+// keys and slider are added and a repeating timer polls it for new results.
+void run_window(ViewScene& scene, const WindowSetup& setup, LiveControls* live = nullptr);
 
 }  // namespace imrad::viz
