@@ -17,12 +17,16 @@ double seconds_since(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();
 }
 
-// res(E,R) for every pair touched by a change of IM(l,·) or of ρ on R.
-void refresh_residues(SolverState& state) {
+// res(E,R) = ρ_R ∫ |IM(E,R) − RM(E,R)| dA for the pairs a change touched: E = `emitter`
+// (its IM(E,·) changed) on every R, and every E on the receivers of layer `receivers_of` (their
+// ρ changed). -1 for either: none; refresh_residues(state) does every pair.
+void refresh_residues(SolverState& state, int emitter, int receivers_of) {
   const auto& weights = state.photopic_weights();
   for (const ReceiverSurface& r : state.receivers())
     for (std::size_t e = 0; e < state.layer_count(); ++e) {
       const int ei = static_cast<int>(e);
+      const bool all = emitter == -2;
+      if (!all && ei != emitter && r.layer != receivers_of) continue;
       state.set_residue(ei, r.surface_id,
                         r.active() ? residual_flux(state.mesh(ei, r.surface_id),
                                                    state.residual_mesh(ei, r.surface_id), r, weights)
@@ -30,6 +34,7 @@ void refresh_residues(SolverState& state) {
                                    : 0.0);
     }
 }
+void refresh_residues(SolverState& state) { refresh_residues(state, -2, -1); }
 
 // Scales IM(l,R) for every R per band (the correction of §3.1). Returns the meshes scaled.
 int scale_layer_meshes(SolverState& state, int l, const std::vector<double>& factors) {
@@ -116,10 +121,11 @@ ChangeStats apply_change(SolverState& state, const ChangeSpec& change, const Sho
     if (scalable) {
       out.meshes_scaled = scale_layer_meshes(state, l, factors);
       layer.sent_flux_lm *= photometric_value(factors, state.photopic_weights());
-    } else if (layer.shots > 0) {
-      out.meshes_recomputed = reshoot(state, l);
+      refresh_residues(state, l, l);  // IM(L,·) scaled; ρ changed on L's receivers
+    } else {
+      if (layer.shots > 0) out.meshes_recomputed = reshoot(state, l);
+      refresh_residues(state);
     }
-    refresh_residues(state);
   } else if (change.op == "scale_flux" || change.op == "lumens") {
     int l = -1;
     double factor = 1.0;
@@ -160,7 +166,7 @@ ChangeStats apply_change(SolverState& state, const ChangeSpec& change, const Sho
     if (l >= 0) {
       out.meshes_scaled = scale_layer_meshes(state, l, std::vector<double>(static_cast<std::size_t>(nb), factor));
       state.layer(l).sent_flux_lm *= factor;
-      refresh_residues(state);
+      refresh_residues(state, l, -1);  // only IM(L,·) changed
     }
   } else if (change.op == "set_spectrum" || change.op == "set_photometry" || change.op == "aim") {
     std::size_t k = 0;
