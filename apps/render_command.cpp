@@ -6,6 +6,7 @@
 #include <iostream>
 
 #include "apps/commands.hpp"
+#include "apps/size_option.hpp"
 #include "io/input_error.hpp"
 #include "viz/camera_preset.hpp"
 #include "viz/render/renderer.hpp"
@@ -13,22 +14,6 @@
 namespace imrad {
 namespace {
 
-// "1600x1000" → width, height (the same rule as imrad view --size).
-void parse_size(const std::string& text, int& width, int& height) {
-  const std::size_t x = text.find_first_of("xX");
-  const auto number = [&](const std::string& part) {
-    char* end = nullptr;
-    errno = 0;
-    const long value = std::strtol(part.c_str(), &end, 10);
-    if (part.empty() || *end != '\0' || errno == ERANGE || value < 16 || value > 16384) {
-      throw InputError("--size '" + text + "': expected WxH, each 16..16384 pixels");
-    }
-    return static_cast<int>(value);
-  };
-  if (x == std::string::npos) throw InputError("--size '" + text + "': expected WxH");
-  width = number(text.substr(0, x));
-  height = number(text.substr(x + 1));
-}
 
 // "LO,HI" → a colour range (checked against the scale by run_renderer).
 ColorRange parse_range(const std::string& text) {
@@ -69,7 +54,7 @@ int run_render(const RenderArgs& args) {
   options.log_scale = args.log_scale;
   if (args.range) options.range = parse_range(*args.range);
   options.cull_back_faces = args.cull_back_faces;
-  parse_size(args.size, options.width, options.height);
+  parse_size_option(args.size, options.width, options.height);
   options.camera = parse_camera_spec(args.camera);
   options.step = args.step;
   options.quiet = args.quiet;

@@ -13,6 +13,7 @@
 #include <system_error>
 
 #include "apps/commands.hpp"
+#include "apps/size_option.hpp"
 #include "apps/progress_printer.hpp"
 #include "io/input_error.hpp"
 #include "io/scene/scene_loader.hpp"
@@ -25,22 +26,6 @@
 namespace imrad {
 namespace {
 
-// "1600x1000" → width, height.
-void parse_size(const std::string& text, int& width, int& height) {
-  const std::size_t x = text.find_first_of("xX");
-  const auto number = [&](const std::string& part) {
-    char* end = nullptr;
-    errno = 0;
-    const long value = std::strtol(part.c_str(), &end, 10);
-    if (part.empty() || *end != '\0' || errno == ERANGE || value < 16 || value > 16384) {
-      throw InputError("--size '" + text + "': expected WxH, each 16..16384 pixels");
-    }
-    return static_cast<int>(value);
-  };
-  if (x == std::string::npos) throw InputError("--size '" + text + "': expected WxH");
-  width = number(text.substr(0, x));
-  height = number(text.substr(x + 1));
-}
 
 // A fresh folder under the temporary directory, removed with everything in it at the end.
 class TemporaryFolder {
@@ -73,7 +58,7 @@ ViewOptions view_options(const ViewArgs& args, const std::filesystem::path& inpu
   options.wireframe = args.wireframe;
   options.log_scale = args.log_scale;
   if (args.screenshot) options.screenshot = *args.screenshot;
-  parse_size(args.size, options.width, options.height);
+  parse_size_option(args.size, options.width, options.height);
   options.camera = parse_camera_spec(args.camera);
   options.step = args.step;
   return options;

@@ -83,17 +83,8 @@ int run_live_viewer(const ViewOptions& options, std::unique_ptr<SolverState> sta
   std::cout << std::endl;
 
   if (options.screenshot) {
-    try {
-      viz::write_screenshot(scene, options.camera, options.width, options.height,
-                            *options.screenshot);
-    } catch (const std::exception& e) {
-      std::cerr << "imrad view: cannot write " << options.screenshot->string() << ": " << e.what()
-                << "\n";
-      return 1;
-    }
-    std::cout << "imrad view: wrote " << options.screenshot->string() << " (" << options.width
-              << "x" << options.height << ")\n";
-    return 0;
+    return viz::write_screenshot_and_report(scene, options.camera, options.width, options.height,
+                                            *options.screenshot);
   }
 
   viz::LiveControls live(session, scene, file, generation, scratch.path());

@@ -90,17 +90,8 @@ int run_viewer(const ViewOptions& options) {
   std::cout << std::endl;  // flushed: the window may run for long
 
   if (options.screenshot) {
-    try {
-      viz::write_screenshot(scene, options.camera, options.width, options.height,
-                            *options.screenshot);
-    } catch (const std::exception& e) {
-      std::cerr << "imrad view: cannot write " << options.screenshot->string() << ": " << e.what()
-                << "\n";
-      return 1;
-    }
-    std::cout << "imrad view: wrote " << options.screenshot->string() << " (" << options.width
-              << "x" << options.height << ")\n";
-    return 0;
+    return viz::write_screenshot_and_report(scene, options.camera, options.width, options.height,
+                                            *options.screenshot);
   }
 
   viz::WindowSetup setup;

@@ -114,6 +114,7 @@ void HrRun::build_source_links() {
   while (!wave.empty()) {
     std::vector<HrSourceLink> evaluated(wave.size());
     std::vector<std::uint8_t> reaches(wave.size(), 0);
+    std::vector<std::uint32_t> sampled(wave.size(), 0);
     tbb::parallel_for(std::size_t{0}, wave.size(), [&](std::size_t i) {
       const HrNode& node = h().node(wave[i].node);
       CullCounters cull;
@@ -123,6 +124,7 @@ void HrRun::build_source_links() {
       if (source.nothing_reaches()) return;
       const WeightedPoints samples = hr_source_sample_points(node, kSourceSampleSpacing_m);
       const std::vector<Vec3>& points = samples.points;
+      sampled[i] = static_cast<std::uint32_t>(points.size());
       std::vector<double> values(points.size() * nb);
       source.evaluate(points, values);
       HrSourceLink& link = evaluated[i];
@@ -139,8 +141,7 @@ void HrRun::build_source_links() {
       link.spread_lux = static_cast<float>(spread);
       reaches[i] = mean_lux > 0.0 || spread > 0.0 ? 1 : 0;
     });
-    for (const Pending& p : wave)
-      sample_points_ += hr_source_sample_points(h().node(p.node), kSourceSampleSpacing_m).points.size();
+    for (const std::uint32_t n : sampled) sample_points_ += n;
     std::vector<Pending> next;
     for (std::size_t i = 0; i < wave.size(); ++i) {
       if (!reaches[i]) continue;

@@ -1,5 +1,8 @@
 #pragma once
 // Small scenes and helpers built in code for solver tests (no io involved).
+#include <cmath>
+#include <numbers>
+
 #include "solver/raycast/ray_caster.hpp"
 #include "solver/geometry/polygon.hpp"
 #include "solver/photometry/intensity_distribution.hpp"
@@ -64,6 +67,15 @@ inline void add_inward_box(Scene& scene, double w, double d, double h, bool laye
     scene.surfaces.push_back(
         make_surface(static_cast<int>(scene.surfaces.size()), faces[i], index, 0));
   }
+}
+
+// Form factor between parallel directly opposed rectangles a × b at distance c (Howell C-11).
+inline double parallel_plates(double a, double b, double c) {
+  const double X = a / c, Y = b / c;
+  const double x1 = std::sqrt(1 + X * X), y1 = std::sqrt(1 + Y * Y);
+  return 2 / (std::numbers::pi * X * Y) *
+         (std::log(x1 * y1 / std::sqrt(1 + X * X + Y * Y)) + X * y1 * std::atan(X / y1) +
+          Y * x1 * std::atan(Y / x1) - X * std::atan(X) - Y * std::atan(Y));
 }
 
 inline Scene grey_scene() {

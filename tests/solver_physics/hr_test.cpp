@@ -75,15 +75,6 @@ TEST_P(HrEnclosure, AreaMeanIlluminanceIsFluxOverAbsorption) {
 
 INSTANTIATE_TEST_SUITE_P(Rho, HrEnclosure, ::testing::Values(0.5, 0.8));
 
-// Form factor between parallel directly opposed rectangles a × b at distance c (Howell C-11).
-double parallel_plates(double a, double b, double c) {
-  const double X = a / c, Y = b / c;
-  const double x1 = std::sqrt(1 + X * X), y1 = std::sqrt(1 + Y * Y);
-  return 2 / (std::numbers::pi * X * Y) *
-         (std::log(x1 * y1 / std::sqrt(1 + X * X + Y * Y)) + X * y1 * std::atan(X / y1) +
-          Y * x1 * std::atan(Y / x1) - X * std::atan(X) - Y * std::atan(Y));
-}
-
 TEST(HrFacingPlates, MeanIlluminanceIsExitanceTimesFormFactor) {
   Scene scene = testing::grey_scene();
   Material emitter{"emitter", {0.0}, 1000.0, false, 1.0};
@@ -96,7 +87,7 @@ TEST(HrFacingPlates, MeanIlluminanceIsExitanceTimesFormFactor) {
   scene.solver.relative_error = 0.002;
   SolverState state(scene, scene.solver);
   solve_hr(state, hr_settings_from(scene.solver), {});
-  const double expected = 1000.0 * parallel_plates(1, 1, 1);  // F = 0.19982
+  const double expected = 1000.0 * testing::parallel_plates(1, 1, 1);  // F = 0.19982
   // Point-to-polygon form factors at leaf centroids are exact; their area mean converges
   // as the leaves shrink (midpoint rule, O(h²)): measured +0.04% at ε = 0.2%, bound 0.2%.
   EXPECT_NEAR(leaf_flux_lm(state, {1}), expected, 0.002 * expected);

@@ -8,6 +8,7 @@
 #include <vtkUnsignedCharArray.h>
 #include <vtkWindowToImageFilter.h>
 
+#include <iostream>
 #include <stdexcept>
 #include <string>
 
@@ -89,6 +90,18 @@ void write_screenshot(ViewScene& scene, const CameraSpec& camera, int width, int
     writer->Write();
     if (errors->has_error()) throw std::runtime_error(errors->first_error());
   });
+}
+
+int write_screenshot_and_report(ViewScene& scene, const CameraSpec& camera, int width, int height,
+                                const std::filesystem::path& png_path) {
+  try {
+    write_screenshot(scene, camera, width, height, png_path);
+  } catch (const std::exception& e) {
+    std::cerr << "imrad view: cannot write " << png_path.string() << ": " << e.what() << "\n";
+    return 1;
+  }
+  std::cout << "imrad view: wrote " << png_path.string() << " (" << width << "x" << height << ")\n";
+  return 0;
 }
 
 }  // namespace imrad::viz

@@ -11,4 +11,9 @@ namespace imrad::viz {
 void write_screenshot(ViewScene& scene, const CameraSpec& camera, int width, int height,
                       const std::filesystem::path& png_path);
 
+// imrad view's --screenshot: writes it and says so on stdout; on failure one line on stderr.
+// Returns the exit status (0, or 1 when the file could not be written).
+int write_screenshot_and_report(ViewScene& scene, const CameraSpec& camera, int width, int height,
+                                const std::filesystem::path& png_path);
+
 }  // namespace imrad::viz

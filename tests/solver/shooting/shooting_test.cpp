@@ -34,15 +34,6 @@ TEST(GreyScene, IsComputedInOneBand) {
   EXPECT_EQ(state.stats().skipped.bands_collapsed, 2u);
 }
 
-// Form factor between parallel directly opposed rectangles a × b at distance c (Howell C-11).
-double parallel_plates(double a, double b, double c) {
-  const double X = a / c, Y = b / c;
-  const double x1 = std::sqrt(1 + X * X), y1 = std::sqrt(1 + Y * Y);
-  return 2 / (std::numbers::pi * X * Y) *
-         (std::log(x1 * y1 / std::sqrt(1 + X * X + Y * Y)) + X * y1 * std::atan(X / y1) +
-          Y * x1 * std::atan(Y / x1) - X * std::atan(X) - Y * std::atan(Y));
-}
-
 TEST(FacingPlates, MeanIlluminanceIsExitanceTimesFormFactor) {
   Scene scene = testing::grey_scene();
   Material emitter{"emitter", {0.0}, 1000.0, false, 1.0};
@@ -59,7 +50,7 @@ TEST(FacingPlates, MeanIlluminanceIsExitanceTimesFormFactor) {
   const double mean = weighted_flux_lm(*m, {1.0}, {1.0});
   // F = 0.19982; the mesh holds exact values at its vertices, its linear reconstruction
   // meets the 1% criterion, and the area mean of a smooth field is far better than that.
-  EXPECT_NEAR(mean, 1000.0 * parallel_plates(1, 1, 1), 0.002 * 1000.0 * parallel_plates(1, 1, 1));
+  EXPECT_NEAR(mean, 1000.0 * testing::parallel_plates(1, 1, 1), 0.002 * 1000.0 * testing::parallel_plates(1, 1, 1));
 }
 
 }  // namespace
