@@ -49,13 +49,80 @@ bool same_mesh(const InteractionMesh& a, const InteractionMesh& b) {
   return true;
 }
 
+// The scene as loaded from its file: the state's copy without what add and move appended.
+Scene scene_as_loaded(const SolverState& state) {
+  Scene scene = state.scene();
+  scene.surfaces.resize(scene.surfaces.size() - static_cast<std::size_t>(state.added_surface_count()));
+  scene.layers.resize(scene.layers.size() - static_cast<std::size_t>(state.added_layer_count()));
+  scene.materials.resize(scene.materials.size() - static_cast<std::size_t>(state.added_material_count()));
+  return scene;
+}
+
+// Surfaces that add and move appended, each with its layer's name and its material, so that
+// add_surfaces on the state rebuilt from the scene file appends them again in the same order
+// (the same surface, layer and material indices).
+void write_added_surfaces(StateWriter& w, const SolverState& state) {
+  const Scene& scene = state.scene();
+  const auto added = static_cast<std::size_t>(state.added_surface_count());
+  w.u64(added);
+  for (std::size_t i = scene.surfaces.size() - added; i < scene.surfaces.size(); ++i) {
+    const InputSurface& s = scene.surfaces[i];
+    w.vec3s(s.vertices);
+    w.vec3(s.normal);
+    w.f64(s.area_m2);
+    w.u64(s.convex_pieces.size());
+    for (const auto& piece : s.convex_pieces) w.vec3s(piece);
+    w.text(s.origin);
+    w.text(scene.layers.at(static_cast<std::size_t>(s.layer)).name);
+    const Material& m = scene.materials.at(static_cast<std::size_t>(s.material));
+    w.text(m.name);
+    w.f64s(m.reflectance);
+    w.f64(m.exitance_lm_m2);
+    w.boolean(m.portal);
+    w.f64(m.transmittance);
+  }
+}
+
+void read_added_surfaces(StateReader& in, SolverState& state) {
+  const std::size_t added = in.count(64);
+  if (added == 0) return;
+  std::vector<InputSurface> surfaces(added);
+  std::vector<Layer> layers(added);
+  std::vector<Material> materials(added);
+  for (std::size_t i = 0; i < added; ++i) {
+    InputSurface& s = surfaces[i];
+    s.vertices = in.vec3s();
+    s.normal = in.vec3();
+    s.area_m2 = in.f64();
+    s.convex_pieces.resize(in.count(8));
+    for (auto& piece : s.convex_pieces) piece = in.vec3s();
+    s.origin = in.text();
+    layers[i].name = in.text();
+    Material& m = materials[i];
+    m.name = in.text();
+    m.reflectance = in.f64s();
+    m.exitance_lm_m2 = in.f64();
+    m.portal = in.boolean();
+    m.transmittance = in.f64();
+    if (m.reflectance.empty() || s.vertices.size() < 3 || s.convex_pieces.empty())
+      in.corrupt(fmt::format("added surface {} is incomplete", i));
+    s.layer = static_cast<int>(i);
+    s.material = static_cast<int>(i);
+  }
+  try {
+    state.add_surfaces(surfaces, layers, materials);
+  } catch (const std::invalid_argument& e) {
+    in.corrupt(fmt::format("added surfaces: {}", e.what()));
+  }
+}
+
 void write_payload(StateWriter& w, const SolverState& state, const ShootingOptions& options,
                    const std::vector<std::string>& changes) {
   const Scene& scene = state.scene();
   w.u32(tag("SCEN"));
   w.text(std::filesystem::absolute(scene.source_path).lexically_normal().string());
   w.text(scene.name);
-  state_io::write_fingerprint(w, state_io::fingerprint(scene));
+  state_io::write_fingerprint(w, state_io::fingerprint(scene_as_loaded(state)));
 
   w.u32(tag("SETT"));
   state_io::write_settings(w, state.settings(), options);
@@ -63,6 +130,9 @@ void write_payload(StateWriter& w, const SolverState& state, const ShootingOptio
   w.u32(tag("HIST"));
   w.u64(changes.size());
   for (const std::string& c : changes) w.text(c);
+
+  w.u32(tag("ADDS"));
+  write_added_surfaces(w, state);
 
   w.u32(tag("RECV"));
   w.i32(state.bands());
@@ -129,6 +199,9 @@ void restore(StateReader& in, SolverState& state, LoadedState& out) {
   const std::size_t history = in.count(8);
   for (std::size_t i = 0; i < history; ++i) out.changes.push_back(in.text());
 
+  in.expect_tag(tag("ADDS"), "added surfaces");
+  read_added_surfaces(in, state);
+
   in.expect_tag(tag("RECV"), "receivers");
   const int bands = in.i32();
   if (bands != state.bands()) in.corrupt(fmt::format("{} bands, the scene computes {}", bands, state.bands()));
@@ -187,11 +260,6 @@ void save_state(const std::filesystem::path& path, const SolverState& state,
     throw InputError(fmt::format("{}: a state can be saved for method \"im\" only (interaction meshes)", path.string()));
   if (state.scene().source_path.empty())
     throw std::invalid_argument("save_state: the scene was not loaded from a file");
-  // The file restores meshes onto a state rebuilt from the scene file; surfaces that changes
-  // added (add, move) are not in it. A known gap: refuse rather than write a state that lies.
-  if (state.added_surface_count() > 0)
-    throw InputError(fmt::format("{}: a state after an add or move change cannot be saved yet; save "
-                                 "before it, or solve the changed scene", path.string()));
   write_atomically(path, [&](const std::filesystem::path& temp) {
     std::ofstream out(temp, std::ios::binary | std::ios::trunc);
     if (!out) throw std::runtime_error("cannot open '" + temp.string() + "' for writing");

@@ -17,34 +17,13 @@ double seconds_since(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();
 }
 
-// res(E,R) = ρ_R ∫ |IM(E,R) − RM(E,R)| dA for the pairs a change touched: E = `emitter`
-// (its IM(E,·) changed) on every R, and every E on the receivers of layer `receivers_of` (their
-// ρ changed). -1 for either: none; refresh_residues(state) does every pair.
-void refresh_residues(SolverState& state, int emitter, int receivers_of) {
-  const auto& weights = state.photopic_weights();
-  for (const ReceiverSurface& r : state.receivers())
-    for (std::size_t e = 0; e < state.layer_count(); ++e) {
-      const int ei = static_cast<int>(e);
-      const bool all = emitter == -2;
-      if (!all && ei != emitter && r.layer != receivers_of) continue;
-      state.set_residue(ei, r.surface_id,
-                        r.active() ? residual_flux(state.mesh(ei, r.surface_id),
-                                                   state.residual_mesh(ei, r.surface_id), r, weights)
-                                         .absolute_lm
-                                   : 0.0);
-    }
-}
-void refresh_residues(SolverState& state) { refresh_residues(state, -2, -1); }
-
 // Scales IM(l,R) for every R per band (the correction of §3.1). Returns the meshes scaled.
 int scale_layer_meshes(SolverState& state, int l, const std::vector<double>& factors) {
   int scaled = 0;
   for (const ReceiverSurface& r : state.receivers()) {
-    const InteractionMesh* m = state.mesh(l, r.surface_id);
+    InteractionMesh* m = state.mesh_for_update(l, r.surface_id);
     if (m == nullptr) continue;
-    auto copy = std::make_unique<InteractionMesh>(*m);
-    copy->scale(factors);
-    state.set_mesh(l, r.surface_id, std::move(copy));
+    m->scale(factors);
     ++scaled;
   }
   return scaled;
@@ -124,7 +103,7 @@ ChangeStats apply_change(SolverState& state, const ChangeSpec& change, const Sho
       refresh_residues(state, l, l);  // IM(L,·) scaled; ρ changed on L's receivers
     } else {
       if (layer.shots > 0) out.meshes_recomputed = reshoot(state, l);
-      refresh_residues(state);
+      refresh_all_residues(state);
     }
   } else if (change.op == "scale_flux" || change.op == "lumens") {
     int l = -1;
@@ -140,7 +119,7 @@ ChangeStats apply_change(SolverState& state, const ChangeSpec& change, const Sho
       // One luminaire of several: its share of IM(L,·) is unknown, so the layer re-shoots.
       if (state.layer(l).luminaires.size() > 1 || !state.layer(l).surfaces.empty()) {
         out.meshes_recomputed = reshoot(state, l);
-        refresh_residues(state);
+        refresh_all_residues(state);
         factor = 1.0;
         l = -1;
       }
@@ -159,7 +138,7 @@ ChangeStats apply_change(SolverState& state, const ChangeSpec& change, const Sho
       // A layer that also reflects: its reflected part does not scale; re-shoot it.
       if (layer.reflects || layer.natural != NaturalLight::Part::none) {
         out.meshes_recomputed = reshoot(state, l);
-        refresh_residues(state);
+        refresh_all_residues(state);
         l = -1;
       }
     }
@@ -195,7 +174,7 @@ ChangeStats apply_change(SolverState& state, const ChangeSpec& change, const Sho
       e.luminaire.frame = LuminaireFrame(Vec3(change.values.at(0), change.values.at(1), change.values.at(2)), e.spin_deg);
     }
     out.meshes_recomputed = reshoot(state, l);
-    refresh_residues(state);
+    refresh_all_residues(state);
   } else if (change.op == "set_sun" || change.op == "set_sky") {
     if (!state.sky_spec()) throw std::invalid_argument(change.op + " needs a sky in the scene");
     SkySpec spec = change.op == "set_sky" ? *change.sky : *state.sky_spec();
@@ -213,7 +192,7 @@ ChangeStats apply_change(SolverState& state, const ChangeSpec& change, const Sho
       for (const ReceiverSurface& r : state.receivers()) state.set_mesh(l, r.surface_id, nullptr);
       if (state.layer(l).natural != NaturalLight::Part::none) out.meshes_recomputed += reshoot(state, l);
     }
-    refresh_residues(state);
+    refresh_all_residues(state);
   } else if (change.op == "remove") {
     const int l = scene.find_layer(change.layer);
     if (l < 0) throw std::invalid_argument("no layer '" + change.layer + "'");
@@ -231,7 +210,7 @@ ChangeStats apply_change(SolverState& state, const ChangeSpec& change, const Sho
     state.remove_layer(l);
     for (int e : lit_it)
       if (state.layer(e).shots > 0) out.meshes_recomputed += reshoot(state, e);
-    refresh_residues(state);
+    refresh_all_residues(state);
   } else if (change.op == "add" || change.op == "move") {
     std::vector<int> skip;  // layers whose light is gone with their old surfaces (move)
     if (change.op == "add") {
@@ -269,7 +248,7 @@ ChangeStats apply_change(SolverState& state, const ChangeSpec& change, const Sho
       if (state.layer(ei).shots == 0 || std::find(skip.begin(), skip.end(), ei) != skip.end()) continue;
       out.meshes_recomputed += reshoot(state, ei);
     }
-    refresh_residues(state);
+    refresh_all_residues(state);
   } else {
     throw std::invalid_argument("change op '" + change.op + "' is not implemented in this version");
   }

@@ -1,5 +1,7 @@
 #include "solver/shooting/residues.hpp"
 
+#include <tbb/parallel_for.h>
+
 #include <cmath>
 
 #include "solver/mesh/union_mesh.hpp"
@@ -50,5 +52,31 @@ ResidualFlux residual_flux(const InteractionMesh* im, const InteractionMesh* rm,
                       true);
   return out;
 }
+
+namespace {
+
+void refresh(SolverState& state, bool all, int emitter, int receivers_of) {
+  const auto& weights = state.photopic_weights();
+  const auto& receivers = state.receivers();
+  tbb::parallel_for(std::size_t{0}, receivers.size(), [&](std::size_t i) {
+    const ReceiverSurface& r = receivers[i];
+    for (std::size_t e = 0; e < state.layer_count(); ++e) {
+      const int ei = static_cast<int>(e);
+      if (!all && ei != emitter && r.layer != receivers_of) continue;
+      state.set_residue(ei, r.surface_id,
+                        r.active() ? residual_flux(state.mesh(ei, r.surface_id),
+                                                   state.residual_mesh(ei, r.surface_id), r, weights)
+                                         .absolute_lm
+                                   : 0.0);
+    }
+  });
+}
+
+}  // namespace
+
+void refresh_residues(SolverState& state, int emitter, int receivers_of) {
+  refresh(state, false, emitter, receivers_of);
+}
+void refresh_all_residues(SolverState& state) { refresh(state, true, -1, -1); }
 
 }  // namespace imrad

@@ -19,4 +19,10 @@ ResidualFlux residual_flux(const InteractionMesh* im, const InteractionMesh* rm,
 double weighted_flux_lm(const InteractionMesh& mesh, const std::vector<double>& band_factors,
                         const std::vector<double>& weights);
 
+// res(E,R) recomputed for the pairs a change touched: E = `emitter` on every R (its IM(E,·)
+// changed) and every E on the surfaces of layer `receivers_of` (their ρ or RM changed); −1:
+// none. refresh_all_residues does every pair.
+void refresh_residues(SolverState& state, int emitter, int receivers_of);
+void refresh_all_residues(SolverState& state);
+
 }  // namespace imrad

@@ -250,6 +250,7 @@ std::vector<int> SolverState::add_surfaces(const std::vector<InputSurface>& surf
     if (l < 0) {
       scene_.layers.push_back(layer_def);
       layers_.emplace_back();
+      ++added_layers_;
       l = static_cast<int>(scene_.layers.size() - 1);
     }
     int material = -1;
@@ -257,6 +258,7 @@ std::vector<int> SolverState::add_surfaces(const std::vector<InputSurface>& surf
       if (scene_.materials[i].name == m.name) material = static_cast<int>(i);
     if (material < 0) {
       scene_.materials.push_back(m);
+      ++added_materials_;
       material = static_cast<int>(scene_.materials.size() - 1);
     }
     InputSurface s = given;

@@ -80,6 +80,11 @@ class SolverState {
   void set_mesh(int l, int surface, std::unique_ptr<InteractionMesh> m) {
     at(meshes_, l, surface) = std::move(m);
   }
+  // For changes that scale meshes in place (paper §3.1); the caller refreshes the residues.
+  InteractionMesh* mesh_for_update(int l, int surface) { return at(meshes_, l, surface).get(); }
+  InteractionMesh* residual_mesh_for_update(int l, int surface) {
+    return at(residual_, l, surface).get();
+  }
   // RM(·,R) ← IM(·,R) for every layer (after R's layer has shot).
   void copy_meshes_into_residual(int surface);
   std::vector<const InteractionMesh*> incoming_meshes(int surface) const;
@@ -113,6 +118,9 @@ class SolverState {
                                 const std::vector<Material>& material_table);
   // Surfaces added by dynamic changes since the state was built from its scene.
   int added_surface_count() const { return added_surfaces_; }
+  // Layers and materials those additions appended to the scene (at the end of its tables).
+  int added_layer_count() const { return added_layers_; }
+  int added_material_count() const { return added_materials_; }
   void rebuild_ray_caster();
 
   // A method other than IM (HR) puts its converged light here; emitter_set(l, true), probes,
@@ -158,7 +166,7 @@ class SolverState {
   std::vector<PortalOpening> portals_;
   Stats stats_;
   std::shared_ptr<const SurfaceSolution> surface_solution_;
-  int added_surfaces_ = 0;
+  int added_surfaces_ = 0, added_layers_ = 0, added_materials_ = 0;
 };
 
 // Photometric value Σ w_b x_b of per-band values.

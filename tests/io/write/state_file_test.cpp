@@ -199,11 +199,15 @@ TEST_F(StateFileTest, RoundTripIsExact) {
 TEST_F(StateFileTest, ChangesAfterLoadingEqualChangesStraightAfterTheSolve) {
   // Each op family once, in a row, saving and loading between every two: reflectance by
   // scaling, a luminaire's flux and aim (re-shot with a restored frame and distribution),
-  // the sun (the sky model restored), a removal (the BVH rebuilt without the table).
+  // the sun (the sky model restored), a move and an addition (surfaces and a layer the
+  // scene file does not have), a removal (the BVH rebuilt without the table).
   const std::vector<std::string> ops = {
       R"({"op": "set_reflectance", "layer": "occluder", "value": 0.3})",
       R"({"op": "lumens", "luminaire": "spot", "lumens": 800})",
       R"({"op": "aim", "luminaire": "spot", "aim": [0, 0.3, -1]})",
+      R"({"op": "move", "layer": "occluder", "translate": [0.3, 0, 0.2]})",
+      R"({"op": "add", "geometry": {"polygon": [[-1.5,-1.5,0.5],[-0.9,-1.5,0.5],[-0.9,-0.9,0.5],[-1.5,-0.9,0.5]],
+          "layer": "shelf", "material": "grey"}})",
       R"({"op": "remove", "layer": "table"})",
       R"({"op": "set_sun", "altitude_deg": 25})",
       R"({"op": "scale_flux", "layer": "bulb", "factor": 0.5})"};
@@ -221,6 +225,9 @@ TEST_F(StateFileTest, ChangesAfterLoadingEqualChangesStraightAfterTheSolve) {
   }
   EXPECT_EQ(history.size(), ops.size());
   EXPECT_TRUE(state_->receivers()[2].removed);  // the table
+  EXPECT_TRUE(state_->receivers()[1].removed);  // the occluder, moved
+  EXPECT_EQ(loaded->state->added_surface_count(), 2);  // the moved occluder and the shelf
+  EXPECT_EQ(loaded->state->scene().layers.back().name, "shelf");
 }
 
 TEST_F(StateFileTest, NotAStateFile) {
@@ -240,7 +247,8 @@ TEST_F(StateFileTest, OtherFormatVersionIsRefused) {
   bytes[8] = 7;  // version, little-endian u32 at byte 8
   write_text(file, bytes);
   EXPECT_EQ(load_error(file), file.string() +
-                                  ": state format version 7 is not supported (this build reads version 1); "
+                                  ": state format version 7 is not supported (this build reads version " +
+                                  std::to_string(kStateFormatVersion) + "); "
                                   "solve the scene again with this build");
 }
 
