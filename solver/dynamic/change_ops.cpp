@@ -53,6 +53,21 @@ int reshoot(SolverState& state, int l) {
   return count_meshes(state, l);
 }
 
+// The layers other than l with a mesh on one of l's surfaces: those whose light l received,
+// and so shadowed.
+std::vector<int> layers_lighting(const SolverState& state, int l) {
+  std::vector<int> out;
+  for (std::size_t e = 0; e < state.layer_count(); ++e) {
+    if (static_cast<int>(e) == l) continue;
+    for (int s : state.layer(l).surfaces)
+      if (state.mesh(static_cast<int>(e), s) != nullptr) {
+        out.push_back(static_cast<int>(e));
+        break;
+      }
+  }
+  return out;
+}
+
 }  // namespace
 
 ChangeStats apply_change(SolverState& state, const ChangeSpec& change, const ShootingOptions& options) {
@@ -198,24 +213,18 @@ ChangeStats apply_change(SolverState& state, const ChangeSpec& change, const Sho
     if (l < 0) throw std::invalid_argument("no layer '" + change.layer + "'");
     // The layers that shot at L (have a mesh on one of its surfaces) re-shoot: the shadows
     // L cast disappear (§3.3).
-    std::vector<int> lit_it;
-    for (std::size_t e = 0; e < state.layer_count(); ++e) {
-      if (static_cast<int>(e) == l) continue;
-      for (int s : state.layer(l).surfaces)
-        if (state.mesh(static_cast<int>(e), s) != nullptr) {
-          lit_it.push_back(static_cast<int>(e));
-          break;
-        }
-    }
+    const std::vector<int> lit_it = layers_lighting(state, l);
     state.remove_layer(l);
     for (int e : lit_it)
       if (state.layer(e).shots > 0) out.meshes_recomputed += reshoot(state, e);
     refresh_all_residues(state);
   } else if (change.op == "add" || change.op == "move") {
-    std::vector<int> skip;  // layers whose light is gone with their old surfaces (move)
+    std::vector<int> skip;     // layers whose light is gone with their old surfaces (move)
+    std::vector<int> lit_old;  // layers that lit the moved surfaces where they were
+    std::vector<int> added;
     if (change.op == "add") {
       if (change.added_surfaces.empty()) throw std::invalid_argument("add: no surfaces to add");
-      state.add_surfaces(change.added_surfaces, change.added_layer_table, change.added_material_table);
+      added = state.add_surfaces(change.added_surfaces, change.added_layer_table, change.added_material_table);
     } else {
       const int l = scene.find_layer(change.layer);
       if (l < 0) throw std::invalid_argument("no layer '" + change.layer + "'");
@@ -237,16 +246,24 @@ ChangeStats apply_change(SolverState& state, const ChangeSpec& change, const Sho
       }
       const std::vector<Layer> layer_table = scene.layers;
       const std::vector<Material> material_table = scene.materials;
+      lit_old = layers_lighting(state, l);
       state.remove_layer(l);
-      state.add_surfaces(moved, layer_table, material_table);
+      added = state.add_surfaces(moved, layer_table, material_table);
       skip.push_back(l);
     }
-    // Every layer that has shot re-shoots: at the new surfaces (the light they receive) and at
-    // the rest (the shadows they cast). Layers that never shot wait for propagation.
+    // Paper §3.3: every layer that has shot emits again toward the new surfaces only; those
+    // whose light reaches them (either side: they shadow what is behind) re-shoot everything,
+    // which casts the new shadows, as do the layers that lit the moved surfaces where they
+    // were. Layers that never shot wait for propagation.
+    const double fine = state.settings().relative_error;
     for (std::size_t e = 0; e < state.layer_count(); ++e) {
       const int ei = static_cast<int>(e);
       if (state.layer(ei).shots == 0 || std::find(skip.begin(), skip.end(), ei) != skip.end()) continue;
-      out.meshes_recomputed += reshoot(state, ei);
+      const bool sees = shoot_layer_at(state, ei, fine, added);
+      if (sees || std::find(lit_old.begin(), lit_old.end(), ei) != lit_old.end())
+        out.meshes_recomputed += reshoot(state, ei);
+      else
+        for (int s : added) out.meshes_recomputed += state.mesh(ei, s) != nullptr ? 1 : 0;
     }
     refresh_all_residues(state);
   } else {

@@ -2,6 +2,7 @@
 
 #include <tbb/parallel_for.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 
@@ -23,6 +24,37 @@ struct ReceiverOutcome {
   CullCounters cull;
   std::uint64_t rays = 0;
 };
+
+// IM(l,R) built from `sources` for every active receiver, or for those in `only` when given;
+// counters summed into stats in receiver order, so totals do not depend on scheduling.
+std::vector<ReceiverOutcome> build_meshes(SolverState& state, const EmitterSet& sources,
+                                          double threshold, std::span<const int> only) {
+  const auto& receivers = state.receivers();
+  const RefinementSettings refinement = state.refinement(threshold);
+  std::vector<char> wanted(receivers.size(), only.empty() ? 1 : 0);
+  for (int s : only) wanted[static_cast<std::size_t>(s)] = 1;
+  std::vector<ReceiverOutcome> outcomes(receivers.size());
+  tbb::parallel_for(std::size_t{0}, receivers.size(), [&](std::size_t i) {
+    const ReceiverSurface& r = receivers[i];
+    ReceiverOutcome& out = outcomes[i];
+    if (!wanted[i] || !r.active() || sources.empty()) return;
+    EmitterIlluminance source(sources, state.bands(), r.normal, r.pieces, r.surface_id,
+                              state.rays(), state.visibility(), state.gather(), out.cull);
+    if (source.nothing_reaches()) return;
+    out.mesh = std::make_unique<InteractionMesh>(
+        build_interaction_mesh(r.pieces, r.normal, source, refinement, out.build));
+    out.rays = source.shadow_rays();
+  });
+  Stats& stats = state.stats();
+  for (const ReceiverOutcome& out : outcomes) {
+    stats.skipped.culled_pairs += out.cull.culled_pairs;
+    stats.skipped.receivers_facing_away += out.cull.facing_away;
+    stats.skipped.natural_light_pairs += out.cull.natural_light;
+    stats.illuminance_evaluations += out.build.evaluations;
+    stats.rays_cast += out.rays;
+  }
+  return outcomes;
+}
 
 int pick_layer(const SolverState& state) {
   int best = -1;
@@ -60,31 +92,8 @@ double shoot_layer(SolverState& state, int l, double threshold,
   for (const auto& t : sources.surfaces) sent_lm += t->flux_lm;
 
   const auto& receivers = state.receivers();
-  const RefinementSettings refinement = state.refinement(threshold);
-  std::vector<ReceiverOutcome> outcomes(receivers.size());
-  tbb::parallel_for(std::size_t{0}, receivers.size(), [&](std::size_t i) {
-    const ReceiverSurface& r = receivers[i];
-    ReceiverOutcome& out = outcomes[i];
-    if (!r.active() || sources.empty()) return;
-    EmitterIlluminance source(sources, state.bands(), r.normal, r.pieces, r.surface_id,
-                              state.rays(), state.visibility(), state.gather(), out.cull);
-    if (source.nothing_reaches()) return;
-    out.mesh = std::make_unique<InteractionMesh>(
-        build_interaction_mesh(r.pieces, r.normal, source, refinement, out.build));
-    out.rays = source.shadow_rays();
-  });
-
-  // Install in receiver order and sum counters the same way: totals do not depend on
-  // scheduling.
+  std::vector<ReceiverOutcome> outcomes = build_meshes(state, sources, threshold, {});
   Stats& stats = state.stats();
-  for (std::size_t i = 0; i < receivers.size(); ++i) {
-    ReceiverOutcome& out = outcomes[i];
-    stats.skipped.culled_pairs += out.cull.culled_pairs;
-    stats.skipped.receivers_facing_away += out.cull.facing_away;
-    stats.skipped.natural_light_pairs += out.cull.natural_light;
-    stats.illuminance_evaluations += out.build.evaluations;
-    stats.rays_cast += out.rays;
-  }
   const auto& weights = state.photopic_weights();
   bool direct = !sources.luminaires.empty() || sources.natural.part != NaturalLight::Part::none;
   for (const auto& t : sources.surfaces) direct = direct || t->luminous;
@@ -143,6 +152,32 @@ double shoot_layer(SolverState& state, int l, double threshold,
   layer.last_threshold = threshold;
   layer.sent_flux_lm = sent_lm;
   return seconds_since(start);
+}
+
+bool shoot_layer_at(SolverState& state, int l, double threshold, std::span<const int> surfaces) {
+  // The light the layer sent at its latest shot: ρ Σ_E RM(E,R) on its surfaces (what RM
+  // records), not what they have received since.
+  const EmitterSet sources = state.emitter_set(l, true, true);
+  std::vector<ReceiverOutcome> outcomes = build_meshes(state, sources, threshold, surfaces);
+  bool reached = false;
+  const auto& weights = state.photopic_weights();
+  for (int s : surfaces) {
+    auto& mesh = outcomes[static_cast<std::size_t>(s)].mesh;
+    reached = reached || mesh != nullptr;
+    state.set_mesh(l, s, std::move(mesh));
+    const ReceiverSurface& r = state.receivers()[static_cast<std::size_t>(s)];
+    state.set_residue(l, s, residual_flux(state.mesh(l, s), state.residual_mesh(l, s), r, weights).absolute_lm);
+    if (reached || !r.active() || sources.empty()) continue;
+    // A surface blocks from both sides but receives on its front only: light that reaches its
+    // back is light it shadows.
+    std::vector<Polygon> back = r.pieces;
+    for (Polygon& p : back) std::reverse(p.begin(), p.end());
+    CullCounters cull;
+    EmitterIlluminance behind(sources, state.bands(), -r.normal, back, r.surface_id, state.rays(),
+                              state.visibility(), state.gather(), cull);
+    reached = !behind.nothing_reaches();
+  }
+  return reached;
 }
 
 void solve(SolverState& state, const ShootingOptions& options) {

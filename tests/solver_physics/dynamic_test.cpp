@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "solver/dynamic/change_ops.hpp"
+#include "solver/photometry/intensity_distribution.hpp"
 #include "solver/results_builder.hpp"
 #include "tests/solver/test_scenes.hpp"
 
@@ -162,6 +163,42 @@ TEST(DynamicChanges, AddInANewLayerWithANewMaterialMatchesScratch) {
     after.surfaces.push_back(s);
   }
   expect_matches_scratch(before, after, c, false);
+}
+
+// Paper §3.3: a layer whose light reaches neither side of the added surfaces only shoots at
+// them (and finds nothing); it does not re-shoot the scene. A downlight (I = I0 cos γ, dark
+// above its horizon) under a shelf hung 0.1 m below the ceiling cannot light or shadow with
+// it; the room, lit below the shelf, reaches its back and re-shoots (the shelf's shadow on
+// the ceiling).
+TEST(DynamicChanges, AddReshootsOnlyTheLayersThatReachIt) {
+  Scene before = testing::grey_scene();
+  before.materials = {Material{"wall", {0.5}, 0.0, false, 1.0}};
+  testing::add_inward_box(before, 4.0, 3.0, 2.8, false);  // layer "box"
+  testing::add_isotropic(before, Vec3(2.0, 1.5, 2.5), 1.0, "down");
+  before.luminaires.back().photometry = lambertian_photometry(400.0);
+  before.solver.convergence = 2e-3;
+  Scene after = before;
+  after.layers.push_back(Layer{"shelf"});
+  after.surfaces.push_back(testing::make_surface(static_cast<int>(after.surfaces.size()),
+                                                 testing::rect_z(0.3, 0.3, 1.3, 1.0, 2.7, false), 2, 0));
+  ChangeSpec c;
+  c.op = "add";
+  c.added_surfaces = {after.surfaces.back()};
+  c.added_layer_table = after.layers;
+  c.added_material_table = after.materials;
+
+  SolverState state(before, before.solver);
+  solve(state, ShootingOptions{});
+  const int down = before.find_layer("down"), box = before.find_layer("box");
+  const int down_shots = state.layer(down).shots, box_shots = state.layer(box).shots;
+  ASSERT_EQ(down_shots, 1);
+  apply_change(state, c, ShootingOptions{});
+  EXPECT_EQ(state.layer(down).shots, down_shots);  // shot at the shelf only, not re-shot
+  EXPECT_EQ(state.mesh(down, static_cast<int>(after.surfaces.size() - 1)), nullptr);
+  EXPECT_GT(state.layer(box).shots, box_shots);
+  SolverState scratch(after, after.solver);
+  solve(scratch, ShootingOptions{});
+  EXPECT_LT(rms_relative(probe(state, probes()), probe(scratch, probes())), 0.01);
 }
 
 TEST(DynamicChanges, MoveRotatesAndTranslatesAndMatchesScratch) {
