@@ -197,11 +197,14 @@ int run_bench(const BenchArgs& args) {
         SolverState state(scene, settings);
         ShootingOptions options;
         solve_with_method(state, options);
+        // The time runs to the values compared: HR's display values at the result's vertices
+        // are gathered through its links (solver/hr/hr_vertex_gather.hpp), part of its cost.
+        const MultiBlockResult result = build_result(state);
         run.wall_s = seconds_since(start);
         const std::uint64_t peak = peak_rss_bytes();
         run.peak_rss_bytes = peak_reset && peak > rss_before ? peak - rss_before : 0;
         run.stats = state.stats();
-        const std::vector<double> surface_values = result_values_at(build_result(state), points.surface, "E_total");
+        const std::vector<double> surface_values = result_values_at(result, points.surface, "E_total");
         run.surfaces = compare_to_reference(surface_values, surface_reference);
         write_point_errors(out / "points" / fmt::format("{}_{}.csv", method, t), points.surface, surface_values,
                            surface_reference);

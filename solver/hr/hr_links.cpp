@@ -6,12 +6,20 @@
 #include "solver/kernels/polygon_form_factor.hpp"
 
 namespace imrad {
+namespace {
+// hr_source_sample_points with this spacing puts one point in each centroid-fan triangle.
+constexpr double kOneSamplePerTriangle_m = 1e300;
 
-std::vector<Vec3> hr_sample_points(const HrNode& node) {
-  std::vector<Vec3> points = {node.centroid};
-  for (const Vec3& v : node.polygon) points.push_back(node.centroid + 0.5 * (v - node.centroid));
+// The centroid and the vertices pulled halfway towards it.
+std::vector<Vec3> sample_points(const Polygon& polygon) {
+  const Vec3 centroid = polygon_centroid(polygon);
+  std::vector<Vec3> points = {centroid};
+  for (const Vec3& v : polygon) points.push_back(centroid + 0.5 * (v - centroid));
   return points;
 }
+}  // namespace
+
+std::vector<Vec3> hr_sample_points(const HrNode& node) { return sample_points(node.polygon); }
 
 WeightedPoints hr_source_sample_points(const HrNode& node, double spacing_m) {
   WeightedPoints out;
@@ -52,24 +60,39 @@ void evaluate_surface_link(const HrNode& receiver, const Vec3& receiver_normal,
                            HrLink& link) {
   link.form_factor = 0.0f;
   link.visibility = 0.0f;
-  // Each must see the other's front: light leaves the source's front and arrives on the
-  // receiver's front (HSA: pairs facing away get no link).
-  if ((receiver.centroid - source.centroid).dot(source_normal) <= 0.0) return;
-  if ((source.centroid - receiver.centroid).dot(receiver_normal) <= 0.0) return;
-  const double f = point_polygon_form_factor(receiver.centroid, receiver_normal, source.polygon);
+  // Light leaves the source's front and arrives on the receiver's front (HSA: pairs facing
+  // away get no link). Only the part of each node in front of the other's plane takes part: a
+  // floor node reaching under a table leg lies partly behind the leg's face, and that part
+  // must neither count in F nor draw shadow rays (they would end inside the leg).
+  const Polygon source_front = clip_by_plane(source.polygon, receiver.centroid, receiver_normal);
+  const Polygon receiver_front = clip_by_plane(receiver.polygon, source.centroid, source_normal);
+  if (source_front.size() < 3 || receiver_front.size() < 3) return;
+  if (!(polygon_area(source_front) > 0.0) || !(polygon_area(receiver_front) > 0.0)) return;
+  const auto in_front_of_source = [&](const Vec3& x) { return (x - source.centroid).dot(source_normal) > 0.0; };
+  // F_qp as the mean of Lambert's point-to-polygon factor over the receiver (HSA's F is the
+  // receiver-area average): the centroid rule on the receiver's centroid-fan triangles, exact
+  // for a linear integrand, where one value at the centroid is 5% low for two unit squares
+  // meeting at a right angle; points behind the source's plane see its back (F = 0). The
+  // spread is the largest deviation from that mean of F at these points and at the vertices
+  // pulled 5% in (weight 0).
+  const WeightedPoints quadrature = hr_source_sample_points(receiver, kOneSamplePerTriangle_m);
+  std::vector<double> values(quadrature.points.size(), 0.0);
+  double f = 0.0;
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    if (!in_front_of_source(quadrature.points[i])) continue;
+    values[i] = point_polygon_form_factor(quadrature.points[i], receiver_normal, source_front);
+    f += quadrature.weights[i] * values[i];
+  }
   if (!(f > 0.0)) return;
   link.form_factor = static_cast<float>(f);
-  const std::vector<Vec3> a = hr_sample_points(receiver);
   double spread = 0.0;
-  for (const Vec3& v : receiver.polygon) {
-    const Vec3 probe = receiver.centroid + 0.95 * (v - receiver.centroid);
-    spread = std::max(spread, std::abs(point_polygon_form_factor(probe, receiver_normal, source.polygon) - f));
-  }
+  for (const double v : values) spread = std::max(spread, std::abs(v - f));
   link.form_factor_spread = static_cast<float>(spread);
+  const std::vector<Vec3> a = sample_points(receiver_front);
 
   // Visibility: rays between sample points, the receiver's k-th with the source's (k + 1)-th
   // so the rays cross the pair's shadow region rather than run parallel.
-  const std::vector<Vec3> b = hr_sample_points(source);
+  const std::vector<Vec3> b = sample_points(source_front);
   std::vector<ShadowRay> batch;
   batch.reserve(static_cast<std::size_t>(visibility_rays));
   for (int k = 0; k < visibility_rays; ++k) {

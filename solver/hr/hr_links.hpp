@@ -13,10 +13,11 @@ namespace imrad {
 struct HrLink {
   std::int32_t receiver = -1;
   std::int32_t source = -1;
-  float form_factor = 0.0f;  // unoccluded F from the receiver's centroid to the source node
+  float form_factor = 0.0f;  // unoccluded F_qp, Lambert's point factor averaged over the receiver
   float visibility = 0.0f;   // fraction of the shadow rays between them that got through
-  // max |F_i − F| over the receiver's vertices pulled 5% in: a big receiver near its source
-  // sees it far better from a corner than from its centroid (the illuminance oracle's term).
+  // max |F_i − F| over the receiver's quadrature points and vertices pulled 5% in: a big
+  // receiver near its source sees it far better from a corner than from its centroid (the
+  // illuminance oracle's term).
   float form_factor_spread = 0.0f;
 };
 
@@ -38,7 +39,7 @@ enum class HrCriterion {
 struct HrSettings {
   HrCriterion criterion = HrCriterion::bf;
   double epsilon = 0.01;             // relative to E_ref (the scene's mean source illuminance)
-  double min_area_m2 = 0.01;         // nodes smaller than this are not split (A_ε)
+  double min_area_m2 = 0.01;         // nodes smaller than this are not split (A_ε; see hr_settings_from)
   int max_depth = 30;
   int visibility_rays = 4;           // shadow rays per surface link
   double convergence = 0.01;         // Σ A |ΔB| / Φ_sources of one gather sweep
@@ -60,7 +61,7 @@ struct WeightedPoints {
 };
 WeightedPoints hr_source_sample_points(const HrNode& node, double spacing_m);
 
-// F (unoccluded, at the receiver's centroid) and V (shadow rays between paired sample points)
+// F (unoccluded, averaged over the receiver) and V (shadow rays between paired sample points)
 // of a link from `source` to `receiver`; F = 0 when they do not face each other.
 void evaluate_surface_link(const HrNode& receiver, const Vec3& receiver_normal,
                            const HrNode& source, const Vec3& source_normal, const RayCaster& rays,

@@ -1,12 +1,19 @@
 #include "solver/hr/hr_solution.hpp"
 
+#include <tbb/parallel_for.h>
+
 #include <algorithm>
 #include <numbers>
 
+#include "solver/hr/hr_vertex_gather.hpp"
+#include "solver/hr/hr_vertex_values.hpp"
 #include "solver/results_builder.hpp"
 
 namespace imrad {
 namespace {
+
+// Vertices of one surface's leaves closer than this to another leaf's boundary touch it.
+constexpr double kVertexTolerance_m = 1e-6;
 
 NamedArray& array(std::vector<NamedArray>& arrays, const std::string& name, bool integer = false) {
   for (NamedArray& a : arrays)
@@ -48,16 +55,10 @@ int HrSolution::source_layer(const HrLink& link) const {
   return state_.receivers()[static_cast<std::size_t>(surface)].layer;
 }
 
-std::vector<double> HrSolution::layer_irradiance(int layer) const {
+std::vector<double> HrSolution::layer_direct_irradiance(int layer) const {
   const HrHierarchy& h = data_.hierarchy;
   const auto nb = static_cast<std::size_t>(h.bands());
   std::vector<double> e(h.size() * nb, 0.0);
-  for (const HrLink& link : data_.links) {
-    if (source_layer(link) != layer) continue;
-    const double t = static_cast<double>(link.form_factor) * static_cast<double>(link.visibility);
-    const auto b = h.radiosity(link.source);
-    for (std::size_t i = 0; i < nb; ++i) e[static_cast<std::size_t>(link.receiver) * nb + i] += t * b[i];
-  }
   for (const HrSourceLink& link : data_.source_links)
     if (link.layer == layer)
       for (std::size_t i = 0; i < nb; ++i)
@@ -122,8 +123,18 @@ MultiBlockResult HrSolution::result_blocks(const SolverState& state) const {
   const auto& weights = state.photopic_weights();
   const double df_reference_lux = daylight_factor_reference_lux(state);
   const int declared_bands = scene.band_count();
-  std::vector<std::vector<double>> per_layer;
-  for (int l : emitting_layers_) per_layer.push_back(layer_irradiance(l));
+  const std::size_t slots = emitting_layers_.size();
+  std::vector<std::vector<double>> direct;  // per emitting layer: source links pushed to every node
+  for (int l : emitting_layers_) direct.push_back(layer_direct_irradiance(l));
+  std::vector<Vec3> normals;
+  std::vector<int> slot_of_surface;
+  for (const ReceiverSurface& r : state.receivers()) {
+    normals.push_back(r.normal);
+    const auto found = std::find(emitting_layers_.begin(), emitting_layers_.end(), r.layer);
+    slot_of_surface.push_back(found == emitting_layers_.end() ? -1 : static_cast<int>(found - emitting_layers_.begin()));
+  }
+  const HrLinkGather gather(h, data_.links, normals, slot_of_surface, slots, state.rays(),
+                            state.visibility().ray_epsilon_m);
   std::vector<std::int32_t> links_in(h.size(), 0);
   for (const HrLink& l : data_.links) ++links_in[static_cast<std::size_t>(l.receiver)];
   for (const HrSourceLink& l : data_.source_links) ++links_in[static_cast<std::size_t>(l.receiver)];
@@ -138,30 +149,66 @@ MultiBlockResult HrSolution::result_blocks(const SolverState& state) const {
     for (const ReceiverSurface& r : state.receivers()) {
       if (r.layer != static_cast<int>(layer) || !r.active()) continue;
       any_surface = true;
-      for_each_leaf(h, h.surface_roots(r.surface_id), [&](std::int32_t n) {
-        const HrNode& node = h.node(n);
-        const auto e = h.irradiance(n);
-        const double total_lux = photometric_value(e, weights);
-        const double luminance = photometric_value(h.radiosity(n), weights) / std::numbers::pi;
-        const auto base = static_cast<int>(block.points.size());
+      std::vector<std::int32_t> leaves;
+      for_each_leaf(h, h.surface_roots(r.surface_id), [&](std::int32_t n) { leaves.push_back(n); });
+      std::vector<std::string> names;
+      for (int l : emitting_layers_) names.push_back("E_" + scene.layers[static_cast<std::size_t>(l)].name);
+      names.emplace_back("E_total");
+      if (df_reference_lux > 0.0) names.emplace_back("DF_percent");
+      names.emplace_back("L_cd_m2");
+      if (declared_bands > 1)
+        for (int b = 0; b < declared_bands; ++b)
+          names.push_back("E_total_" + band_array_suffix(scene.spectrum.bands_nm[static_cast<std::size_t>(b)]));
+      const std::size_t width = names.size();
+      // Vertex values, per (leaf, vertex) row: the direct light of the source links, whose
+      // leaf means are averaged around the vertex (hr_vertex_values.hpp), plus the light of
+      // the surface links re-evaluated on each receiver and interpolated (hr_vertex_gather.hpp).
+      std::vector<const Polygon*> polygons;
+      for (const std::int32_t n : leaves) polygons.push_back(&h.node(n).polygon);
+      const VertexStencils stencils = vertex_stencils(polygons, r.normal, kVertexTolerance_m);
+      std::vector<std::size_t> first_row(leaves.size() + 1, 0);
+      for (std::size_t i = 0; i < leaves.size(); ++i) first_row[i + 1] = first_row[i] + polygons[i]->size();
+      std::vector<double> vertex_values(first_row.back() * width, 0.0);
+      tbb::parallel_for(std::size_t{0}, leaves.size(), [&](std::size_t i) {
+        const HrNode& node = h.node(leaves[i]);
+        std::vector<double> e(slots * nb), total(nb);
         for (std::size_t v = 0; v < node.polygon.size(); ++v) {
+          const std::size_t row = first_row[i] + v;
+          std::fill(e.begin(), e.end(), 0.0);
+          for (std::size_t k = stencils.offsets[row]; k < stencils.offsets[row + 1]; ++k) {
+            const auto leaf = static_cast<std::size_t>(leaves[static_cast<std::size_t>(stencils.leaf[k])]);
+            for (std::size_t j = 0; j < slots * nb; ++j)
+              e[j] += stencils.weight[k] * direct[j / nb][leaf * nb + j % nb];
+          }
+          gather.add_at(leaves[i], node.polygon[v], r.normal, e);
+          std::fill(total.begin(), total.end(), 0.0);
+          double* out = vertex_values.data() + row * width;
+          for (std::size_t k = 0; k < slots; ++k) {
+            const std::span<const double> layer_e(e.data() + k * nb, nb);
+            for (std::size_t b = 0; b < nb; ++b) total[b] += layer_e[b];
+            *out++ = photometric_value(layer_e, weights);
+          }
+          const double total_lux = photometric_value(total, weights);
+          *out++ = total_lux;
+          if (df_reference_lux > 0.0) *out++ = 100.0 * total_lux / df_reference_lux;
+          std::vector<double> radiosity(nb);
+          for (std::size_t b = 0; b < nb; ++b) radiosity[b] = r.reflectance[b] * total[b] + r.exitance_lm_m2[b];
+          *out++ = photometric_value(radiosity, weights) / std::numbers::pi;  // L = B / π (Lambertian)
+          if (declared_bands > 1)
+            for (int b = 0; b < declared_bands; ++b) *out++ = nb == 1 ? total[0] : total[static_cast<std::size_t>(b)];
+        }
+      });
+      std::vector<NamedArray*> point_arrays;
+      for (const std::string& name : names) array(block.point_arrays, name);  // first create, then point
+      for (const std::string& name : names) point_arrays.push_back(&array(block.point_arrays, name));
+      std::size_t row = 0;
+      for (const std::int32_t n : leaves) {
+        const HrNode& node = h.node(n);
+        const auto base = static_cast<int>(block.points.size());
+        for (std::size_t v = 0; v < node.polygon.size(); ++v, ++row) {
           block.points.push_back(node.polygon[v]);
           block.connectivity.push_back(base + static_cast<int>(v));
-          for (std::size_t k = 0; k < emitting_layers_.size(); ++k) {
-            const std::span<const double> vals(per_layer[k].data() + static_cast<std::size_t>(n) * nb, nb);
-            array(block.point_arrays,
-                  "E_" + scene.layers[static_cast<std::size_t>(emitting_layers_[k])].name)
-                .values.push_back(photometric_value(vals, weights));
-          }
-          array(block.point_arrays, "E_total").values.push_back(total_lux);
-          if (df_reference_lux > 0.0)
-            array(block.point_arrays, "DF_percent").values.push_back(100.0 * total_lux / df_reference_lux);
-          array(block.point_arrays, "L_cd_m2").values.push_back(luminance);
-          if (declared_bands > 1)
-            for (int b = 0; b < declared_bands; ++b)
-              array(block.point_arrays,
-                    "E_total_" + band_array_suffix(scene.spectrum.bands_nm[static_cast<std::size_t>(b)]))
-                  .values.push_back(nb == 1 ? e[0] : e[static_cast<std::size_t>(b)]);
+          for (std::size_t a = 0; a < width; ++a) point_arrays[a]->values.push_back(vertex_values[row * width + a]);
         }
         block.cell_offsets.push_back(static_cast<int>(block.connectivity.size()));
         array(block.cell_arrays, "surface_id", true).values.push_back(r.surface_id);
@@ -173,7 +220,7 @@ MultiBlockResult HrSolution::result_blocks(const SolverState& state) const {
         // HR has no unshot flux; its analogue is what the last sweep still changed.
         array(block.cell_arrays, "residue_lm")
             .values.push_back(data_.last_change_lm.empty() ? 0.0 : data_.last_change_lm[static_cast<std::size_t>(n)]);
-      });
+      }
     }
     if (any_surface) result.blocks.push_back(std::move(block));
   }

@@ -1,7 +1,10 @@
 #pragma once
 // A solved HR state as the SurfaceSolution the writers, probes and grids read: leaves of the
-// hierarchy with constant radiosity (HR is piecewise constant), per-layer irradiance from the
-// links of each layer, and the link receivers of each layer as "its mesh".
+// hierarchy (HR is piecewise constant; at the vertices of the result blocks the direct light is
+// the leaves' values averaged around the vertex, the classical Gouraud display, and the light of
+// surface links is gathered at the vertex through the same links, hr_vertex_gather.hpp),
+// per-layer irradiance from the links of each layer, and the link receivers of each layer as
+// "its mesh".
 #include "solver/hr/hr_solver.hpp"
 #include "solver/shooting/surface_solution.hpp"
 #include "solver/stats.hpp"
@@ -22,8 +25,8 @@ class HrSolution final : public SurfaceSolution {
   void fill_stats(Stats& stats) const;
 
  private:
-  // Irradiance per band at every node from the links of `layer` alone, pushed to the leaves.
-  std::vector<double> layer_irradiance(int layer) const;
+  // Irradiance per band at every node from the source links of `layer` alone, pushed down.
+  std::vector<double> layer_direct_irradiance(int layer) const;
   int source_layer(const HrLink& link) const;
 
   const SolverState& state_;

@@ -15,6 +15,8 @@ namespace {
 using Clock = std::chrono::steady_clock;
 // Source-link samples at most this far apart on large patches (hr_source_sample_points).
 constexpr double kSourceSampleSpacing_m = 0.5;
+// The ε at which HR's smallest leaves are min_sample_distance across (hr_settings_from).
+constexpr double kMinEdgeEpsilon = 0.01;
 double seconds_since(Clock::time_point t) {
   return std::chrono::duration<double>(Clock::now() - t).count();
 }
@@ -176,14 +178,15 @@ bool HrRun::refine_surface_links(bool initial) {
   const auto oracle_fails = [&](const HrLink& link) {
     const double b = photometric(h().radiosity(link.source));
     // BF (HSA 1991): the transfer's size bounds its error; the variant: its spread over the
-    // receiver (the seed paper's "illuminance constant" test, absolute threshold ε E_ref).
+    // receiver (the seed paper's "illuminance constant" test, absolute threshold ε E_ref),
+    // all of it when a shadow ray was blocked: four rays that all hit an occluder from one
+    // side of a shadow edge do not show the node is dark on the other side.
     const double error_lux = settings_.criterion == HrCriterion::bf
                                  ? b * static_cast<double>(link.form_factor)
                                  : b * (static_cast<double>(link.form_factor_spread) *
                                             static_cast<double>(link.visibility) +
-                                        (link.visibility > 0.0f && link.visibility < 1.0f
-                                             ? static_cast<double>(link.form_factor)
-                                             : 0.0));
+                                        (link.visibility < 1.0f ? static_cast<double>(link.form_factor)
+                                                                : 0.0));
     return error_lux > threshold_lux;
   };
   // Children links of a failed link; false when neither end can be split.
@@ -375,7 +378,11 @@ HrSolveResult HrRun::run() {
 HrSettings hr_settings_from(const SolverSettings& settings) {
   HrSettings hr;
   hr.epsilon = settings.relative_error;
-  hr.min_area_m2 = settings.min_sample_distance * settings.min_sample_distance;
+  // A_ε: HR's leaves are constant, so their size bounds the error at corners and shadow edges
+  // however small ε gets; below ε = 1% (the seed paper's threshold, where min_sample_distance
+  // applies) the minimum edge therefore shrinks with ε: h = d · ε / 1%.
+  const double edge_m = settings.min_sample_distance * std::min(1.0, settings.relative_error / kMinEdgeEpsilon);
+  hr.min_area_m2 = edge_m * edge_m;
   hr.convergence = settings.convergence;
   hr.criterion = settings.hr_criterion == "illuminance" ? HrCriterion::illuminance : HrCriterion::bf;
   return hr;

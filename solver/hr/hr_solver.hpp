@@ -25,7 +25,7 @@ struct HrSolveResult {
 void solve_hr(SolverState& state, const HrSettings& settings, const ProgressCallback& progress);
 
 // The settings the scene's solver block and imrad's defaults give (ε = relative_error,
-// A_ε = min_sample_distance², convergence).
+// A_ε = (min_sample_distance · min(1, ε / 1%))², convergence).
 HrSettings hr_settings_from(const SolverSettings& settings);
 
 }  // namespace imrad

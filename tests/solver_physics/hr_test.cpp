@@ -1,6 +1,7 @@
 // The HR baseline (solver/hr) against closed forms: energy balance of a closed box, the form
 // factor between facing plates, and link bookkeeping. HR is piecewise constant with form
-// factors taken at receiver centroids, so its tolerances are wider than IM's; each says why.
+// factors averaged over each receiver leaf, so its tolerances are wider than IM's; each says
+// why. Pointwise convergence at a corner: hr_convergence_test.cpp.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -61,8 +62,8 @@ TEST_P(HrEnclosure, AreaMeanIlluminanceIsFluxOverAbsorption) {
   EXPECT_EQ(state.stats().stop_reason, "converged");
   // Direct flux: the area mean of exact point values at stratified samples (error ~0.1%);
   // each bounce: Σ_p F(centroid_q → p) over a closed box is 1 up to the spread of F over the
-  // receiver, which BF refinement bounds by ε = 1% of E_ref per link. Measured −0.01% (ρ 0.5)
-  // and +0.29% (ρ 0.8, where the 1/(1−ρ) bounces amplify it); 1% is SPEC's bound and would
+  // receiver, which BF refinement bounds by ε = 1% of E_ref per link. Measured −0.19% (ρ 0.5)
+  // and +0.26% (ρ 0.8, where the 1/(1−ρ) bounces amplify it); 1% is SPEC's bound and would
   // still catch a missing bounce (ρ 0.5: one bounce fewer is −12%).
   EXPECT_NEAR(leaf_flux_lm(state) / area, expected, 0.01 * expected) << "rho " << rho;
   // The direct light alone: Φ lands somewhere on the closed box (measured +0.02%; 0.2%
@@ -88,8 +89,9 @@ TEST(HrFacingPlates, MeanIlluminanceIsExitanceTimesFormFactor) {
   SolverState state(scene, scene.solver);
   solve_hr(state, hr_settings_from(scene.solver), {});
   const double expected = 1000.0 * testing::parallel_plates(1, 1, 1);  // F = 0.19982
-  // Point-to-polygon form factors at leaf centroids are exact; their area mean converges
-  // as the leaves shrink (midpoint rule, O(h²)): measured +0.04% at ε = 0.2%, bound 0.2%.
+  // Point-to-polygon form factors at the leaves' quadrature points are exact; their area mean
+  // converges as the leaves shrink (midpoint rule, O(h²)): measured +0.013% at ε = 0.2%,
+  // bound 0.2%.
   EXPECT_NEAR(leaf_flux_lm(state, {1}), expected, 0.002 * expected);
   // Links are stored and counted: the bookkeeping the benchmark reports.
   const Stats& stats = state.stats();
