@@ -83,6 +83,7 @@ PathEstimator::PathEstimator(const SolverState& state, const std::vector<int>& c
     if (sky_->has_sun()) sun_column_ = column_of(column_of_layer, scene.find_layer(scene.sky->sun_layer));
   }
   sun_cos_max_ = std::cos(kSunAngularRadiusDeg * kPi / 180.0);
+  if (settings_.sun_patches && sun_column_ >= 0) sun_patches_ = SunPatchSampler(state.portals());
   epsilon_m_ = state.visibility().ray_epsilon_m;
   far_m_ = 100.0 * state.scene_diameter_m();
 }
@@ -110,7 +111,8 @@ double PathEstimator::transmittance(const Vec3& x, const Vec3& direction, double
 }
 
 void PathEstimator::next_events(const Vec3& x, const Vec3& n, int depth, int path_column,
-                                PathRng& rng, PathScratch& scratch, std::span<double> out) const {
+                                double bsdf_density, PathRng& rng, PathScratch& scratch,
+                                std::span<double> out) const {
   const auto column = [&](int light_column) { return depth == 0 ? light_column : path_column; };
   const std::vector<double>& beta = scratch.beta;
 
@@ -134,16 +136,28 @@ void PathEstimator::next_events(const Vec3& x, const Vec3& n, int depth, int pat
         lux * weighted(beta, ref.emitter->band_factors);
   }
 
-  // The sun: one uniform direction in its 0.53° disc; E = E_dn cos i × visibility × τ.
+  // The sun: one uniform direction in its 0.53° disc; E = E_dn cos i × visibility × τ. Past
+  // the probe point, the previous vertex's sun-patch events also reached this light: the balance
+  // heuristic in area measure at x, p_bsdf / (p_bsdf + m p_patch) for m patch samples there
+  // (Veach 1997).
   if (sun_column_ >= 0) {
     const Vec3& sun = sky_->sun_direction();
     const double cos_i = n.dot(sun);
     if (cos_i > 0.0) {
       const Vec3 dir =
           sample_uniform_cone(DirectionFrame(sun), sun_cos_max_, rng.uniform(), rng.uniform());
-      if (n.dot(dir) > 0.0 && !rays_->occluded(ShadowRay{x, dir, epsilon_m_, far_m_}))
+      if (n.dot(dir) > 0.0 && !rays_->occluded(ShadowRay{x, dir, epsilon_m_, far_m_})) {
+        double mis = 1.0;
+        if (bsdf_density > 0.0 && !sun_patches_.empty()) {
+          const double p_patch =
+              static_cast<double>(patch_samples(depth - 1)) *
+              sun_patches_.area_density(x, n, dir, epsilon_m_, scratch.portal_hits);
+          mis = bsdf_density / (bsdf_density + p_patch);
+        }
         out[static_cast<std::size_t>(column(sun_column_))] +=
-            sky_->sun_direct_normal_lux() * cos_i * transmittance(x, dir, far_m_) * weighted(beta);
+            sky_->sun_direct_normal_lux() * cos_i * transmittance(x, dir, far_m_) *
+            weighted(beta) * mis;
+      }
     }
   }
 
@@ -171,7 +185,8 @@ void PathEstimator::next_events(const Vec3& x, const Vec3& n, int depth, int pat
 
   // Sky through portals: a point on a portal piece, balance heuristic against the cosine
   // directions (whose escapes use scratch.portals.pdf for their weight).
-  if (sky_column_ >= 0 && !scratch.portals.empty()) {
+  const int sky_count = sky_samples(depth);
+  for (int s = 0; sky_column_ >= 0 && !scratch.portals.empty() && s < sky_count; ++s) {
     const double u0 = rng.uniform(), u1 = rng.uniform(), u2 = rng.uniform();
     const Vec3 dir = scratch.portals.sample(u0, u1, u2);
     const double cos_x = n.dot(dir);
@@ -179,11 +194,66 @@ void PathEstimator::next_events(const Vec3& x, const Vec3& n, int depth, int pat
       const double p_light = scratch.portals.pdf(dir);
       if (p_light > 0.0) {
         const double value = sky_->luminance_cd_m2(dir) * transmittance(x, dir, far_m_) * cos_x /
-                             (p_light + cos_x / kPi);
+                             (static_cast<double>(sky_count) * p_light + cos_x / kPi);
         out[static_cast<std::size_t>(column(sky_column_))] += value * weighted(beta);
       }
     }
   }
+
+  // (Not at the last vertex the guard allows: no bounce would carry its complement.)
+  const int patch_count = patch_samples(depth);
+  for (int s = 0; !sun_patches_.empty() && depth + 1 < settings_.max_depth && s < patch_count; ++s)
+    sun_patch_event(x, n, depth, path_column, patch_count, rng, scratch, out);
+}
+
+// The sun's patches, one bounce ahead: y is a beam sample's first hit in the room, lit with
+// E = E_dn (n_y·s) τ, a Lambertian reflector of radiance ρ E / π seen from x; the estimate
+// f / (p_patch + p_bsdf) in area measure at y is the balance heuristic (Veach 1997) against the
+// bounce x → y followed by the sun's next event at y (which takes the complementary weight).
+void PathEstimator::sun_patch_event(const Vec3& x, const Vec3& n, int depth, int path_column,
+                                    int samples, PathRng& rng, PathScratch& scratch,
+                                    std::span<double> out) const {
+  const Vec3& sun = sky_->sun_direction();
+  const double v1 = rng.uniform(), v2 = rng.uniform();
+  const double u0 = rng.uniform(), u1 = rng.uniform(), u2 = rng.uniform();
+  const Vec3 d = sample_uniform_cone(DirectionFrame(sun), sun_cos_max_, v1, v2);
+  const double beam_m2 = sun_patches_.beam_area_m2(d);
+  if (!(beam_m2 > 0.0)) return;
+  const Vec3 w = sun_patches_.sample(d, u0, u1, u2);
+  const RayHit hit = rays_->intersect(ShadowRay{w, -d, epsilon_m_, far_m_});
+  if (!hit.hit()) return;
+  const Blocker& blocker = blockers_[static_cast<std::size_t>(hit.polygon)];
+  const ReceiverSurface& surface = state_.receivers()[static_cast<std::size_t>(blocker.surface)];
+  const Vec3& n_y = surface.normal;
+  const double cos_i = n_y.dot(sun);  // as the sun's next event at y weighs it
+  if (!(n_y.dot(d) > 0.0) || !(cos_i > 0.0)) return;
+  const int column =
+      depth == 0 ? surface_column_[static_cast<std::size_t>(blocker.surface)] : path_column;
+  if (column < 0) return;
+  const double reflected = weighted(scratch.beta, surface.reflectance);
+  if (!(reflected > 0.0)) return;
+
+  // On the polygon's plane (as the bounces put their hits), then off it for the sun's ray.
+  Vec3 y = w - hit.t * d;
+  y -= n_y * (n_y.dot(y) - blocker.plane_offset_m);
+  const Vec3 y_off = y + epsilon_m_ * n_y;
+  const Vec3 to_y = y - x;
+  const double r2 = to_y.squaredNorm();
+  const double r = std::sqrt(r2);
+  if (!(r > 2.0 * epsilon_m_)) return;
+  const Vec3 omega = to_y / r;
+  const double cos_x = n.dot(omega), cos_y = -n_y.dot(omega);
+  if (!(cos_x > 0.0) || !(cos_y > 0.0)) return;
+  if (rays_->occluded(ShadowRay{x, omega, epsilon_m_, r - epsilon_m_})) return;
+  if (rays_->occluded(ShadowRay{y_off, d, epsilon_m_, far_m_})) return;  // shaded outside
+
+  // Beam samples through every entry piece on y's line reach y; at least this one did.
+  const int entries = std::max(1, sun_patches_.entries(y_off, d, epsilon_m_, scratch.portal_hits));
+  const double p_patch = static_cast<double>(samples * entries) * n_y.dot(d) / beam_m2;
+  const double p_bsdf = cos_x * cos_y / (kPi * r2);  // cos_x / π per sr, times dω/dA_y
+  const double tau = transmittance(y_off, d, far_m_) * transmittance(x, omega, r - epsilon_m_);
+  const double f = sky_->sun_direct_normal_lux() * cos_i * tau / kPi * cos_x * cos_y / r2;
+  out[static_cast<std::size_t>(column)] += f / (p_patch + p_bsdf) * reflected;
 }
 
 void PathEstimator::trace(const Vec3& position, const Vec3& normal, PathRng& rng,
@@ -195,11 +265,12 @@ void PathEstimator::trace(const Vec3& position, const Vec3& normal, PathRng& rng
   beta.assign(weights_.size(), 1.0);
   Vec3 x = position, n = normal;
   int path_column = -1;  // the layer of the first surface hit, once there is one
+  double bsdf_density = 0.0;  // area density of the bounce that reached x (0: the probe)
 
   for (int depth = 0; depth < settings_.max_depth; ++depth) {
     if (portal_sky) scratch.portals.prepare(portals, x, n);
     else scratch.portals.clear();
-    next_events(x, n, depth, path_column, rng, scratch, out);
+    next_events(x, n, depth, path_column, bsdf_density, rng, scratch, out);
 
     // Continue along a cosine-weighted direction (density cos θ / π).
     const double u1 = rng.uniform(), u2 = rng.uniform();
@@ -214,7 +285,8 @@ void PathEstimator::trace(const Vec3& position, const Vec3& normal, PathRng& rng
       // Left the scene: the sky above the horizon, the ground below it.
       const int column = depth == 0 ? sky_column_ : path_column;
       if (sky_column_ >= 0 && column >= 0) {
-        const double p_light = portal_sky ? scratch.portals.pdf(dir) : 0.0;
+        const double p_light =
+            portal_sky ? static_cast<double>(sky_samples(depth)) * scratch.portals.pdf(dir) : 0.0;
         out[static_cast<std::size_t>(column)] +=
             sky_->luminance_cd_m2(dir) * tau * cos_x / (p_bsdf + p_light) * weighted(beta);
       }
@@ -254,6 +326,7 @@ void PathEstimator::trace(const Vec3& position, const Vec3& normal, PathRng& rng
     y -= surface.normal * (surface.normal.dot(y) - blocker.plane_offset_m);
     x = y + epsilon_m_ * surface.normal;
     n = surface.normal;
+    bsdf_density = p_bsdf * cos_y / (hit.t * hit.t);
   }
 }
 
