@@ -187,6 +187,14 @@ int run_bench(const BenchArgs& args) {
       settings.method = method;
       settings.hr_criterion = args.hr_criterion;
       settings.relative_error = t;
+      if (method == "im") {
+        // Below the scene's threshold the sweep refines what else bounds IM's error, as HR's
+        // minimum leaf follows ε: the sample spacing (edges are resolved to about it) and the
+        // residue criterion (HR gathers to a tenth of it).
+        const double finer = std::min(1.0, t / base_settings.relative_error);
+        settings.min_sample_distance = base_settings.min_sample_distance * finer;
+        settings.convergence = base_settings.convergence * finer;
+      }
       BenchRun run;
       run.method = method;
       run.threshold = t;
@@ -221,7 +229,7 @@ int run_bench(const BenchArgs& args) {
   std::string summary = fmt::format("scene {}\nreference: {} surface points, {} grid points, largest relative "
                                     "standard error {:.3f}%\n",
                                     scene.source_path, points.surface.size(), points.grid.size(), worst_stderr_pct);
-  summary += equal_error_summary(runs, {5.0, 1.0});
+  summary += equal_error_summary(runs, {5.0, 2.0, 1.0});  // the issue asks 5% and 1%; 2% shows where the curves cross
   const double table_threshold = [&] {
     double best = thresholds.front();
     for (const double t : thresholds)
