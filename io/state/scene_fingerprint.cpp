@@ -57,11 +57,7 @@ SceneFingerprint fingerprint(const Scene& scene) {
     }));
   for (const InputSurface& s : scene.surfaces)
     f.surfaces.push_back(hash_of([&](StateWriter& w) {
-      w.vec3s(s.vertices);
-      w.vec3(s.normal);
-      w.f64(s.area_m2);
-      w.u64(s.convex_pieces.size());
-      for (const auto& piece : s.convex_pieces) w.vec3s(piece);
+      write_surface_geometry(w, s);
       w.i32(s.layer);
       w.i32(s.material);
     }));

@@ -67,11 +67,7 @@ void write_added_surfaces(StateWriter& w, const SolverState& state) {
   w.u64(added);
   for (std::size_t i = scene.surfaces.size() - added; i < scene.surfaces.size(); ++i) {
     const InputSurface& s = scene.surfaces[i];
-    w.vec3s(s.vertices);
-    w.vec3(s.normal);
-    w.f64(s.area_m2);
-    w.u64(s.convex_pieces.size());
-    for (const auto& piece : s.convex_pieces) w.vec3s(piece);
+    state_io::write_surface_geometry(w, s);
     w.text(s.origin);
     w.text(scene.layers.at(static_cast<std::size_t>(s.layer)).name);
     const Material& m = scene.materials.at(static_cast<std::size_t>(s.material));
@@ -91,11 +87,7 @@ void read_added_surfaces(StateReader& in, SolverState& state) {
   std::vector<Material> materials(added);
   for (std::size_t i = 0; i < added; ++i) {
     InputSurface& s = surfaces[i];
-    s.vertices = in.vec3s();
-    s.normal = in.vec3();
-    s.area_m2 = in.f64();
-    s.convex_pieces.resize(in.count(8));
-    for (auto& piece : s.convex_pieces) piece = in.vec3s();
+    state_io::read_surface_geometry(in, s);
     s.origin = in.text();
     layers[i].name = in.text();
     Material& m = materials[i];

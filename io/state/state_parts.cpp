@@ -349,4 +349,20 @@ Stats read_stats(StateReader& in) {
   return s;
 }
 
+void write_surface_geometry(StateWriter& out, const InputSurface& s) {
+  out.vec3s(s.vertices);
+  out.vec3(s.normal);
+  out.f64(s.area_m2);
+  out.u64(s.convex_pieces.size());
+  for (const auto& piece : s.convex_pieces) out.vec3s(piece);
+}
+
+void read_surface_geometry(StateReader& in, InputSurface& s) {
+  s.vertices = in.vec3s();
+  s.normal = in.vec3();
+  s.area_m2 = in.f64();
+  s.convex_pieces.resize(in.count(8));
+  for (auto& piece : s.convex_pieces) piece = in.vec3s();
+}
+
 }  // namespace imrad::state_io

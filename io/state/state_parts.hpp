@@ -18,6 +18,11 @@ PhotometricData read_photometry(StateReader& in);
 void write_sky_spec(StateWriter& out, const std::optional<SkySpec>& spec);
 std::optional<SkySpec> read_sky_spec(StateReader& in);
 
+// An input surface's geometry (vertices, normal, area, convex pieces): for the fingerprint and
+// for the surfaces dynamic changes added.
+void write_surface_geometry(StateWriter& out, const InputSurface& s);
+void read_surface_geometry(StateReader& in, InputSurface& s);
+
 void write_layer(StateWriter& out, const LayerRecord& layer);
 // `surfaces` and `bands` bound the indices and per-band vectors.
 LayerRecord read_layer(StateReader& in, std::size_t surfaces, int bands);
