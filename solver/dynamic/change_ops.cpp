@@ -251,19 +251,16 @@ ChangeStats apply_change(SolverState& state, const ChangeSpec& change, const Sho
       added = state.add_surfaces(moved, layer_table, material_table);
       skip.push_back(l);
     }
-    // Paper §3.3: every layer that has shot emits again toward the new surfaces only; those
-    // whose light reaches them (either side: they shadow what is behind) re-shoot everything,
-    // which casts the new shadows, as do the layers that lit the moved surfaces where they
-    // were. Layers that never shot wait for propagation.
-    const double fine = state.settings().relative_error;
+    // Paper §3.3: of the layers that have shot, those whose light reaches the new surfaces
+    // (either side: they shadow what is behind) re-shoot, which lights them and casts their
+    // shadows, as do the layers that lit the moved surfaces where they were. The others would
+    // send the new surfaces nothing and are left alone. Layers that never shot wait for
+    // propagation.
     for (std::size_t e = 0; e < state.layer_count(); ++e) {
       const int ei = static_cast<int>(e);
       if (state.layer(ei).shots == 0 || std::find(skip.begin(), skip.end(), ei) != skip.end()) continue;
-      const bool sees = shoot_layer_at(state, ei, fine, added);
-      if (sees || std::find(lit_old.begin(), lit_old.end(), ei) != lit_old.end())
+      if (layer_reaches(state, ei, added) || std::find(lit_old.begin(), lit_old.end(), ei) != lit_old.end())
         out.meshes_recomputed += reshoot(state, ei);
-      else
-        for (int s : added) out.meshes_recomputed += state.mesh(ei, s) != nullptr ? 1 : 0;
     }
     refresh_all_residues(state);
   } else {

@@ -4,8 +4,8 @@
 //  - reflectance, flux: scale IM(L,·) (paper §3.1, "fast changes");
 //  - spectrum, photometry, aim, sun, sky: recompute IM(L,·) of the changed layer (§3.2);
 //  - remove: drop IM(L,·) and the meshes on L, re-shoot the layers that lit L (§3.3);
-//  - add: every layer that has shot shoots at the new surfaces only; those it reaches re-shoot
-//    everything (their shadows) (§3.3);
+//  - add: the layers that have shot and whose light reaches the new surfaces re-shoot (the
+//    light on them, their shadows) (§3.3);
 //  - move: remove + add of the layer's surfaces, transformed.
 #include "solver/scene/scene.hpp"
 #include "solver/shooting/shooting.hpp"

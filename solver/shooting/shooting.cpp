@@ -25,19 +25,17 @@ struct ReceiverOutcome {
   std::uint64_t rays = 0;
 };
 
-// IM(l,R) built from `sources` for every active receiver, or for those in `only` when given;
-// counters summed into stats in receiver order, so totals do not depend on scheduling.
+// IM(l,R) built from `sources` for every active receiver; counters summed into stats in
+// receiver order, so totals do not depend on scheduling.
 std::vector<ReceiverOutcome> build_meshes(SolverState& state, const EmitterSet& sources,
-                                          double threshold, std::span<const int> only) {
+                                          double threshold) {
   const auto& receivers = state.receivers();
   const RefinementSettings refinement = state.refinement(threshold);
-  std::vector<char> wanted(receivers.size(), only.empty() ? 1 : 0);
-  for (int s : only) wanted[static_cast<std::size_t>(s)] = 1;
   std::vector<ReceiverOutcome> outcomes(receivers.size());
   tbb::parallel_for(std::size_t{0}, receivers.size(), [&](std::size_t i) {
     const ReceiverSurface& r = receivers[i];
     ReceiverOutcome& out = outcomes[i];
-    if (!wanted[i] || !r.active() || sources.empty()) return;
+    if (!r.active() || sources.empty()) return;
     EmitterIlluminance source(sources, state.bands(), r.normal, r.pieces, r.surface_id,
                               state.rays(), state.visibility(), state.gather(), out.cull);
     if (source.nothing_reaches()) return;
@@ -92,7 +90,7 @@ double shoot_layer(SolverState& state, int l, double threshold,
   for (const auto& t : sources.surfaces) sent_lm += t->flux_lm;
 
   const auto& receivers = state.receivers();
-  std::vector<ReceiverOutcome> outcomes = build_meshes(state, sources, threshold, {});
+  std::vector<ReceiverOutcome> outcomes = build_meshes(state, sources, threshold);
   Stats& stats = state.stats();
   const auto& weights = state.photopic_weights();
   bool direct = !sources.luminaires.empty() || sources.natural.part != NaturalLight::Part::none;
@@ -154,30 +152,25 @@ double shoot_layer(SolverState& state, int l, double threshold,
   return seconds_since(start);
 }
 
-bool shoot_layer_at(SolverState& state, int l, double threshold, std::span<const int> surfaces) {
-  // The light the layer sent at its latest shot: ρ Σ_E RM(E,R) on its surfaces (what RM
-  // records), not what they have received since.
-  const EmitterSet sources = state.emitter_set(l, true, true);
-  std::vector<ReceiverOutcome> outcomes = build_meshes(state, sources, threshold, surfaces);
-  bool reached = false;
-  const auto& weights = state.photopic_weights();
+bool layer_reaches(const SolverState& state, int l, std::span<const int> surfaces) {
+  const EmitterSet sources = state.emitter_set(l, true);
+  if (sources.empty()) return false;
   for (int s : surfaces) {
-    auto& mesh = outcomes[static_cast<std::size_t>(s)].mesh;
-    reached = reached || mesh != nullptr;
-    state.set_mesh(l, s, std::move(mesh));
     const ReceiverSurface& r = state.receivers()[static_cast<std::size_t>(s)];
-    state.set_residue(l, s, residual_flux(state.mesh(l, s), state.residual_mesh(l, s), r, weights).absolute_lm);
-    if (reached || !r.active() || sources.empty()) continue;
-    // A surface blocks from both sides but receives on its front only: light that reaches its
-    // back is light it shadows.
+    if (!r.active()) continue;
+    // The culling a shot does before it builds IM(l,R) (a mesh exists exactly when something
+    // passes it), on the front and, as a surface blocks from both sides, on the back.
     std::vector<Polygon> back = r.pieces;
     for (Polygon& p : back) std::reverse(p.begin(), p.end());
-    CullCounters cull;
-    EmitterIlluminance behind(sources, state.bands(), -r.normal, back, r.surface_id, state.rays(),
-                              state.visibility(), state.gather(), cull);
-    reached = !behind.nothing_reaches();
+    const auto reaches = [&](const Vec3& normal, const std::vector<Polygon>& pieces) {
+      CullCounters cull;
+      const EmitterIlluminance source(sources, state.bands(), normal, pieces, r.surface_id, state.rays(),
+                                      state.visibility(), state.gather(), cull);
+      return !source.nothing_reaches();
+    };
+    if (reaches(r.normal, r.pieces) || reaches(-r.normal, back)) return true;
   }
-  return reached;
+  return false;
 }
 
 void solve(SolverState& state, const ShootingOptions& options) {

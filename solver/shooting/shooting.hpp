@@ -49,11 +49,10 @@ double multigrid_threshold(double residue_ratio, const SolverSettings& settings,
 double shoot_layer(SolverState& state, int l, double threshold,
                    const EnergyConservation& conservation = {});
 
-// Dynamic change "add" (paper §3.3, first step): layer `l`, which has shot, emits again toward
-// `surfaces` only, with the light it sent at its latest shot. IM(l,R) and res(l,R) of those
-// surfaces are replaced; nothing else changes. Returns whether any of its light reaches one of
-// them, on either side (the paper's "layers which effectively view the added object").
-bool shoot_layer_at(SolverState& state, int l, double threshold, std::span<const int> surfaces);
+// Dynamic change "add" (paper §3.3): whether any light of layer `l` reaches one of `surfaces`,
+// on either side (the paper's "layers which effectively view the added object", which
+// generate an IM(l,object); a surface also shadows the light that reaches its back).
+bool layer_reaches(const SolverState& state, int l, std::span<const int> surfaces);
 
 // Runs the loop to convergence (or max_iterations) and fills stats (iterations, ratio, wall
 // times, meshes, memory, energy).

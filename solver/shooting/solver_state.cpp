@@ -350,7 +350,7 @@ std::vector<const InteractionMesh*> SolverState::incoming_meshes(int surface) co
   return out;
 }
 
-EmitterSet SolverState::emitter_set(int l, bool with_reflection, bool as_last_shot) const {
+EmitterSet SolverState::emitter_set(int l, bool with_reflection) const {
   const LayerRecord& layer = this->layer(l);
   EmitterSet set;
   for (const LuminaireEmitter& e : layer.luminaires) set.luminaires.push_back(&e);
@@ -373,11 +373,8 @@ EmitterSet SolverState::emitter_set(int l, bool with_reflection, bool as_last_sh
     }
     const bool reflecting = with_reflection && r.reflects();
     if (!reflecting && !r.emits()) return;
-    std::vector<const InteractionMesh*> incoming;
-    if (reflecting && as_last_shot)
-      for (std::size_t e = 0; e < layers_.size(); ++e) incoming.push_back(residual_mesh(static_cast<int>(e), r.surface_id));
-    else if (reflecting)
-      incoming = incoming_meshes(r.surface_id);
+    const std::vector<const InteractionMesh*> incoming =
+        reflecting ? incoming_meshes(r.surface_id) : std::vector<const InteractionMesh*>{};
     auto tree = std::make_shared<EmitterSurfaceTree>(build_emitter_tree(
         r.surface_id, r.normal, r.pieces, incoming, r.reflectance, r.exitance_lm_m2, weights_));
     if (tree->flux_lm > 0.0) trees[k] = std::move(tree);

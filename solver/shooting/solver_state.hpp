@@ -69,9 +69,8 @@ class SolverState {
 
   // The light layer `l` sends now: its luminaires and the emitter trees of its surfaces with
   // exitance ρ E + M from the current meshes. Built in parallel; `with_reflection` false gives
-  // the luminous part only (direct light). `as_last_shot`: ρ Σ_E RM(E,R) instead of the
-  // current IM, the light the layer sent at its latest shot.
-  EmitterSet emitter_set(int l, bool with_reflection, bool as_last_shot = false) const;
+  // the luminous part only (direct light).
+  EmitterSet emitter_set(int l, bool with_reflection) const;
 
   // IM(E,R) and RM(E,R); null when absent.
   const InteractionMesh* mesh(int l, int surface) const { return at(meshes_, l, surface).get(); }
