@@ -16,18 +16,27 @@ OutputFolder::OutputFolder(std::filesystem::path dir) : dir_(std::move(dir)) {
   std::filesystem::create_directories(dir_ / "steps");
 }
 
+const MultiBlockResult& OutputFolder::result_of(const SolverState& state) {
+  const std::pair<int, std::size_t> key{state.stats().iterations, state.stats().changes.size()};
+  if (!last_result_ || key != last_key_) {
+    last_result_ = build_result(state);
+    last_key_ = key;
+  }
+  return *last_result_;
+}
+
 void OutputFolder::write_step(const SolverState& state) {
   // Named and timed by step number (a change may add no iteration); the iteration is in the
   // step's field data.
   const std::string name = fmt::format("steps/step_{:04d}.vtm", steps_.size());
-  write_vtm(build_result(state), dir_ / name);
+  write_vtm(result_of(state), dir_ / name);
   steps_.push_back(PvdStep{static_cast<double>(steps_.size()), name});
   // Rewritten after each step: an interrupted run leaves the last complete step listed.
   write_pvd(steps_, dir_ / "solve.pvd");
 }
 
 void OutputFolder::write_final(SolverState& state) {
-  write_vtm(build_result(state), dir_ / "result.vtm");
+  write_vtm(result_of(state), dir_ / "result.vtm");
   write_vtm(build_interaction_mesh_result(state), dir_ / "interaction_meshes.vtm");
   if (state.scene().grids.empty()) return;
   const auto start = std::chrono::steady_clock::now();
