@@ -51,6 +51,7 @@ int run_change(const ChangeArgs& args) {
   ShootingOptions options = loaded.options;
   options.progress = printer.callback();
   options.on_step = nullptr;
+  if (args.full_propagation) options.delta_propagation = false;
   const std::string failure = apply_changes(state, {change}, options, printer, &folder);
 
   const auto write_start = std::chrono::steady_clock::now();

@@ -24,6 +24,7 @@ struct SolveArgs {
   int every = 0;
   bool no_changes = false;
   bool no_multigrid = false;
+  bool full_propagation = false;
   bool quiet = false;
   std::string save_state;  // empty: none
 };
@@ -32,6 +33,7 @@ struct SolveArgs {
 struct ChangeArgs {
   std::string state, op, out_dir, save_state;
   std::optional<int> threads;
+  bool full_propagation = false;
   bool quiet = false;
 };
 
@@ -39,6 +41,7 @@ struct ProbeArgs {
   std::string scene, points, out_csv;
   SolverOverrides overrides;
   bool after_changes = false;
+  bool full_propagation = false;
   bool quiet = false;
 };
 

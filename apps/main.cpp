@@ -38,6 +38,9 @@ int main(int argc, char** argv) {
   solve_cmd->add_flag("--no-changes", solve.no_changes, "ignore the scene's changes list");
   solve_cmd->add_flag("--no-multigrid", solve.no_multigrid,
                       "shoot every layer at the final threshold (for comparisons)");
+  solve_cmd->add_flag("--full-propagation", solve.full_propagation,
+                      "propagate changes by whole re-shoots, as the paper does, not by shooting "
+                      "only what changed (for comparisons)");
   solve_cmd->add_flag("--quiet", solve.quiet, "no progress output");
   solve_cmd->add_option("--save-state", solve.save_state,
                         "write the solved state (after the changes) to this file");
@@ -51,6 +54,8 @@ int main(int argc, char** argv) {
   change_cmd->add_option("--save-state", change.save_state, "write the changed state to this file");
   change_cmd->add_option("--threads", change.threads, "worker threads, 0 = all cores")
       ->check(CLI::NonNegativeNumber);
+  change_cmd->add_flag("--full-propagation", change.full_propagation,
+                       "propagate by whole re-shoots, as the paper does (for comparisons)");
   change_cmd->add_flag("--quiet", change.quiet, "no progress output");
 
   imrad::ProbeArgs probe;
@@ -60,6 +65,8 @@ int main(int argc, char** argv) {
   probe_cmd->add_option("-o,--out", probe.out_csv, "result CSV")->required();
   add_solver_options(probe_cmd, probe.overrides);
   probe_cmd->add_flag("--after-changes", probe.after_changes, "apply the scene's changes first");
+  probe_cmd->add_flag("--full-propagation", probe.full_propagation,
+                      "propagate the changes by whole re-shoots, as the paper does (for comparisons)");
   probe_cmd->add_flag("--quiet", probe.quiet, "no progress output");
 
   imrad::ReferenceArgs reference;

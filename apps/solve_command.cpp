@@ -81,6 +81,7 @@ int run_solve(const SolveArgs& args) {
   options.progress = printer.callback();
   options.every = args.every;
   options.multigrid = !args.no_multigrid;
+  options.delta_propagation = !args.full_propagation;
   options.on_step = [&](int) { folder.write_step(state); };
   check_changes_for_method(settings, scene, !args.no_changes);
   solve_with_method(state, options);
@@ -125,9 +126,9 @@ std::string apply_changes(SolverState& state, const std::vector<ChangeSpec>& cha
     try {
       ChangeStats cs = apply_change(state, change, options);
       printer.message(fmt::format("change {} ({}): correction {:.3f} s, propagation {:.3f} s, "
-                                  "{} iterations, {} meshes scaled, {} recomputed",
+                                  "{} iterations ({} delta shots), {} meshes scaled, {} recomputed",
                                   i + 1, change.op, cs.correction_s, cs.propagation_s,
-                                  cs.iterations, cs.meshes_scaled, cs.meshes_recomputed));
+                                  cs.iterations, cs.delta_shots, cs.meshes_scaled, cs.meshes_recomputed));
       state.stats().changes.push_back(cs);
       if (folder) folder->write_step(state);
     } catch (const std::invalid_argument& e) {

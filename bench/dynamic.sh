@@ -6,6 +6,8 @@
 # on every surface. Prints per change: correction and propagation time, their ratio to a full
 # solve, meshes scaled/recomputed, and the RMS / max difference from scratch.
 # Usage: bench/dynamic.sh [build dir] [scene] (default build/release, daylit_office_changes).
+# Environment: DYNAMIC_STEPS="1,7" compares only those steps; DYNAMIC_FLAGS="--full-propagation"
+# is passed to the changed solve and its probes (the paper's propagation, for comparisons).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 build=${1:-$root/build/release}
@@ -13,7 +15,7 @@ scene=${2:-$root/data/scenes/daylit_office_changes.json}
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 imrad=$build/apps/imrad
-"$imrad" solve "$scene" -o "$work/changed" --quiet
+"$imrad" solve "$scene" -o "$work/changed" --quiet ${DYNAMIC_FLAGS:-}
 "$imrad" solve "$scene" -o "$work/full" --quiet --no-changes
 /usr/bin/python3 - "$imrad" "$scene" "$work" <<'PY'
 import copy, csv, json, math, os, subprocess, sys
@@ -81,23 +83,27 @@ def probe(scene, name, after):
     try:
         out = f"{work}/{name}.csv"
         subprocess.run([imrad, "probe", path, "--points", f"{work}/points.csv", "-o", out, "--quiet"]
-                       + (["--after-changes"] if after else []), check=True)
+                       + (["--after-changes"] + os.environ.get("DYNAMIC_FLAGS", "").split() if after else []),
+                       check=True)
         return [float(r["E_total"]) for r in csv.DictReader(open(out))]
     finally:
         os.remove(path)
 
 print(f"full solve {full_s:.2f} s ({full['iterations']} iterations); {len(pts)} probe points")
-print(f"{'k':>2} {'op':<16} {'corr_s':>8} {'prop_s':>8} {'ratio':>8} {'scaled':>6} {'recomp':>6} {'rms%':>7} {'max%':>7}")
+print(f"{'k':>2} {'op':<16} {'corr_s':>8} {'prop_s':>8} {'ratio':>8} {'scaled':>6} {'recomp':>6} {'delta':>5} {'rms%':>7} {'max%':>7} {'bias%':>7}")
+steps = [int(k) for k in os.environ.get("DYNAMIC_STEPS", "").split(",") if k]
 scratch = copy.deepcopy(base); scratch["changes"] = []
 for k, change in enumerate(base["changes"], 1):
     edit(scratch, change)
+    if steps and k not in steps: continue
     staged = copy.deepcopy(base); staged["changes"] = base["changes"][:k]
     a, b = probe(staged, f"after{k}", True), probe(scratch, f"scratch{k}", False)
     mean = sum(b) / len(b)
     rel = [(x - y) / y for x, y in zip(a, b) if y > 0.01 * mean]
     rms = 100 * math.sqrt(sum(r * r for r in rel) / len(rel)); mx = 100 * max(abs(r) for r in rel)
+    bias = 100 * sum(rel) / len(rel)
     cs = changed["changes"][k - 1]
     print(f"{k:>2} {cs['op']:<16} {cs['correction_s']:>8.3f} {cs['propagation_s']:>8.3f} "
           f"{(cs['correction_s'] + cs['propagation_s']) / full_s:>8.4f} {cs['meshes_scaled']:>6} "
-          f"{cs['meshes_recomputed']:>6} {rms:>7.3f} {mx:>7.3f}")
+          f"{cs['meshes_recomputed']:>6} {cs.get('delta_shots', 0):>5} {rms:>7.3f} {mx:>7.3f} {bias:>7.3f}")
 PY

@@ -31,6 +31,7 @@ struct ChangeStats {
   int iterations = 0;
   int meshes_recomputed = 0;
   int meshes_scaled = 0;
+  int delta_shots = 0;  // propagation shots of what a layer sends more or less (shoot_layer_delta)
 };
 
 struct Stats {
@@ -40,6 +41,7 @@ struct Stats {
   int layers = 0;
   int bands_computed = 1;
   int iterations = 0;
+  int delta_shots = 0;  // of the iterations, shots of a change (not kept in state files)
   double convergence_ratio = 0.0;
   // "converged", "max_iterations", "stalled" (the residue stopped falling: it has reached
   // the noise of re-meshing at the final threshold), "no_sources".

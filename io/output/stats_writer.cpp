@@ -24,7 +24,8 @@ std::string stats_to_json(const Stats& stats) {
                        {"propagation_s", c.propagation_s},
                        {"iterations", c.iterations},
                        {"meshes_recomputed", c.meshes_recomputed},
-                       {"meshes_scaled", c.meshes_scaled}});
+                       {"meshes_scaled", c.meshes_scaled},
+                       {"delta_shots", c.delta_shots}});
   }
   // ordered_json keeps the order of SPEC.md §4, which reads better than alphabetical.
   nlohmann::ordered_json j;

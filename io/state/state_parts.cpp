@@ -90,6 +90,7 @@ void write_settings(StateWriter& out, const SolverSettings& s, const ShootingOpt
   out.boolean(o.multigrid);
   out.boolean(o.final_sweep);
   out.i32(o.stall_iterations);
+  out.boolean(o.delta_propagation);
 }
 
 void read_settings(StateReader& in, SolverSettings& s, ShootingOptions& o) {
@@ -105,6 +106,7 @@ void read_settings(StateReader& in, SolverSettings& s, ShootingOptions& o) {
   o.multigrid = in.boolean();
   o.final_sweep = in.boolean();
   o.stall_iterations = in.i32();
+  o.delta_propagation = in.boolean();
   if (!(s.relative_error > 0.0 && s.relative_error < 1.0) || s.max_iterations < 0 ||
       s.max_samples_per_patch < 0 || s.threads < 0)
     in.corrupt("solver settings out of range");
@@ -304,6 +306,7 @@ void write_stats(StateWriter& out, const Stats& s) {
     out.i32(c.iterations);
     out.i32(c.meshes_recomputed);
     out.i32(c.meshes_scaled);
+    out.i32(c.delta_shots);
   }
 }
 
@@ -344,6 +347,7 @@ Stats read_stats(StateReader& in) {
     c.iterations = in.i32();
     c.meshes_recomputed = in.i32();
     c.meshes_scaled = in.i32();
+    c.delta_shots = in.i32();
     s.changes.push_back(std::move(c));
   }
   return s;

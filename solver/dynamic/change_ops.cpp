@@ -77,6 +77,9 @@ ChangeStats apply_change(SolverState& state, const ChangeSpec& change, const Sho
   const Scene& scene = state.scene();
   const int nb = state.bands();
   const int iterations_before = state.stats().iterations;
+  const int delta_shots_before = state.stats().delta_shots;
+  const double source_before = state.total_source_flux_lm();
+  const double ratio_before = source_before > 0.0 ? state.total_residue() / source_before : 0.0;
 
   if (change.op == "set_reflectance") {
     const int l = scene.find_layer(change.layer);
@@ -130,6 +133,7 @@ ChangeStats apply_change(SolverState& state, const ChangeSpec& change, const Sho
       const double flux = e.luminaire.distribution.total_flux_lm();
       factor = change.op == "lumens" ? (flux > 0.0 ? change.values.at(0) / flux : 1.0) : change.values.at(0);
       e.luminaire.distribution = e.luminaire.distribution.scaled(factor);
+      e.lumens = flux * factor;  // the flux now given: kept by a later set_photometry
       state.layer(l).source_flux_lm += (factor - 1.0) * flux;
       // One luminaire of several: its share of IM(L,·) is unknown, so the layer re-shoots.
       if (state.layer(l).luminaires.size() > 1 || !state.layer(l).surfaces.empty()) {
@@ -143,7 +147,10 @@ ChangeStats apply_change(SolverState& state, const ChangeSpec& change, const Sho
       if (l < 0) throw std::invalid_argument("no layer '" + change.layer + "'");
       factor = change.values.at(0);
       LayerRecord& layer = state.layer(l);
-      for (LuminaireEmitter& e : layer.luminaires) e.luminaire.distribution = e.luminaire.distribution.scaled(factor);
+      for (LuminaireEmitter& e : layer.luminaires) {
+        e.luminaire.distribution = e.luminaire.distribution.scaled(factor);
+        e.lumens = e.luminaire.distribution.total_flux_lm();  // kept by a later set_photometry
+      }
       for (int s : layer.surfaces) {
         ReceiverSurface& r = state.receiver(s);
         if (!r.emits()) continue;
@@ -179,7 +186,8 @@ ChangeStats apply_change(SolverState& state, const ChangeSpec& change, const Sho
       const double flux = e.luminaire.distribution.total_flux_lm();
       IntensityDistribution d(*change.photometry);
       const double new_flux = d.total_flux_lm();
-      // A luminaire given `lumens` keeps its flux; otherwise the file's own values.
+      // A luminaire whose flux was given (`lumens` in the scene, or a lumens / scale_flux
+      // change since) keeps it; otherwise the file's own values.
       const bool keep = e.lumens.has_value();
       if (keep && new_flux > 0.0) d = d.scaled(*e.lumens / new_flux);
       e.luminaire.distribution = d;
@@ -272,9 +280,15 @@ ChangeStats apply_change(SolverState& state, const ChangeSpec& change, const Sho
   const auto propagate_start = Clock::now();
   ShootingOptions propagate = options;
   propagate.on_step = nullptr;
+  propagate.delta_shots = options.delta_propagation;
+  // As converged as before the change (a scratch solve ends below its criterion, after its
+  // final sweep): stopping at the criterion would leave up to 1% of the flux unshot, of
+  // either sign, on top of what the scratch solve leaves.
+  propagate.target_ratio = ratio_before;
   solve(state, propagate);
   out.propagation_s = seconds_since(propagate_start);
   out.iterations = state.stats().iterations - iterations_before;
+  out.delta_shots = state.stats().delta_shots - delta_shots_before;
   return out;
 }
 

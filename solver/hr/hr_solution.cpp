@@ -3,6 +3,7 @@
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
+#include <cmath>
 #include <numbers>
 
 #include "solver/hr/hr_vertex_gather.hpp"
@@ -98,6 +99,7 @@ std::shared_ptr<const EmitterSurfaceTree> HrSolution::emitter_tree(int surface) 
     const auto b = h.radiosity(order[i]);
     e.exitance_bands.assign(b.begin(), b.end());
     e.exitance_lm_m2 = photometric_value(e.exitance_bands, weights);
+    e.abs_exitance_lm_m2 = std::abs(e.exitance_lm_m2);
     if (node.leaf()) {
       // Constant radiosity: every vertex carries the patch's value.
       for (std::size_t v = 0; v < node.polygon.size(); ++v)
@@ -112,6 +114,7 @@ std::shared_ptr<const EmitterSurfaceTree> HrSolution::emitter_tree(int surface) 
     tree->nodes.push_back(std::move(e));
   }
   tree->flux_lm = photometric_value(tree->flux_bands, weights);
+  tree->abs_flux_lm = tree->flux_lm;
   if (!(tree->flux_lm > 0.0)) return nullptr;
   return tree;
 }

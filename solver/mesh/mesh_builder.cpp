@@ -5,6 +5,7 @@
 #include <unordered_map>
 
 #include "solver/geometry/polygon_split.hpp"
+#include "solver/mesh/vertex_key.hpp"
 
 namespace imrad {
 namespace {
@@ -65,20 +66,6 @@ class Builder {
     return lux;
   }
 
-  struct Key {
-    std::int64_t x, y, z;
-    bool operator==(const Key&) const = default;
-  };
-  struct KeyHash {
-    std::size_t operator()(const Key& k) const {
-      return static_cast<std::size_t>(k.x * 73856093LL ^ k.y * 19349663LL ^ k.z * 83492791LL);
-    }
-  };
-  static Key key_of(const Vec3& p) {
-    // 1 µm grid: shared patch corners computed through different parents coincide.
-    return Key{std::llround(p.x() * 1e6), std::llround(p.y() * 1e6), std::llround(p.z() * 1e6)};
-  }
-
   // Vertex ids of a polygon, computing the illuminance of vertices not seen before.
   std::vector<std::int32_t> vertices_for(const Polygon& polygon) {
     std::vector<std::int32_t> ids(polygon.size(), -1);
@@ -88,7 +75,7 @@ class Builder {
     for (const Vec3& v : polygon) centre += v;
     centre /= static_cast<double>(polygon.size());
     for (std::size_t i = 0; i < polygon.size(); ++i) {
-      const auto it = cache_.find(key_of(polygon[i]));
+      const auto it = cache_.find(vertex_key(polygon[i]));
       if (it != cache_.end()) {
         ids[i] = it->second;
       } else {
@@ -112,7 +99,7 @@ class Builder {
         const std::int32_t id = mesh_.add_vertex(
             fresh[k], std::span<const double>(values.data() + k * static_cast<std::size_t>(bands_),
                                               static_cast<std::size_t>(bands_)));
-        cache_.emplace(key_of(fresh[k]), id);
+        cache_.emplace(vertex_key(fresh[k]), id);
         ids[fresh_index[k]] = id;
       }
     }
@@ -164,25 +151,28 @@ class Builder {
       for (int b = 0; b < bands_; ++b)
         lux += settings_.photopic_weights[static_cast<std::size_t>(b)] *
                static_cast<double>(values[static_cast<std::size_t>(b)]);
-      max_lux = std::max(max_lux, lux);
+      max_lux = std::max(max_lux, std::abs(lux));
     }
-    for (const Sample& s : samples) max_lux = std::max(max_lux, s.lux);
+    for (const Sample& s : samples) max_lux = std::max(max_lux, std::abs(s.lux));
     return max_lux;
   }
 
-  // The linearity test of §2.2: |E_C − E_I| ≤ ε · E_C at every sample. On success the
-  // samples also give the leaf's flux correction (Σ E_C / Σ E_I).
+  // The linearity test of §2.2: |E_C − E_I| ≤ ε · E_C at every sample (|E_C|, and the
+  // absolute floor, for a signed change). On success the samples also give the leaf's flux
+  // correction (Σ E_C / Σ E_I).
   bool is_linear(std::int32_t node, const std::vector<Sample>& samples, double floor_lux) {
     std::vector<double> interpolated(static_cast<std::size_t>(bands_));
     double sum_computed = 0.0, sum_interpolated = 0.0;
     for (const Sample& s : samples) {
       mesh_.interpolate(static_cast<std::size_t>(node), s.position, interpolated);
       const double ei = photometric(interpolated);
-      if (std::abs(s.lux - ei) > settings_.relative_error * std::max(s.lux, floor_lux)) return false;
+      const double scale = std::max({std::abs(s.lux), floor_lux, settings_.absolute_floor_lux});
+      if (std::abs(s.lux - ei) > settings_.relative_error * scale) return false;
       sum_computed += s.lux;
       sum_interpolated += ei;
     }
-    if (sum_interpolated > 0.0 && sum_computed > 0.0)
+    // A change's mesh may be negative throughout: the ratio holds for either sign.
+    if (sum_interpolated != 0.0 && sum_computed / sum_interpolated > 0.0)
       mesh_.set_flux_correction(node, std::clamp(sum_computed / sum_interpolated, 0.5, 2.0));
     return true;
   }
@@ -233,7 +223,7 @@ class Builder {
   MeshBuildCounters& counters_;
   int bands_;
   InteractionMesh mesh_;
-  std::unordered_map<Key, std::int32_t, KeyHash> cache_;
+  std::unordered_map<VertexKey, std::int32_t, VertexKeyHash> cache_;
 };
 
 }  // namespace

@@ -25,6 +25,9 @@ struct RefinementSettings {
   // Differences below this fraction of the root's brightest value count as agreement, so
   // near-black regions are not refined for noise-level relative errors.
   double dark_fraction = 1e-3;
+  // Differences below relative_error × this count as agreement too: a shot of a change
+  // (signed, crossing zero) is refined to the absolute accuracy of the mesh it is added to.
+  double absolute_floor_lux = 0.0;
   int max_depth = 40;
   // Vertices are evaluated this far inside their patch: the illuminance on a surface is the
   // limit from its inside, which differs from the value on its boundary line where another

@@ -66,7 +66,7 @@ EmitterIlluminance::EmitterIlluminance(const EmitterSet& set, int bands, const V
   }
   for (const auto& tree : set.surfaces) {
     if (tree->surface_id == exclude_surface && exclude_surface >= 0) continue;
-    if (tree->flux_lm <= 0.0) continue;
+    if (tree->abs_flux_lm <= 0.0) continue;
     if (!receiver_pieces.empty()) {
       const bool receiver_behind_emitter =
           all_behind(receiver_pieces, tree->pieces.front().front(), tree->normal, tol);
@@ -91,7 +91,7 @@ void EmitterIlluminance::gather_surface(const EmitterSurfaceTree& tree, const Ve
   while (!stack_.empty()) {
     const EmitterTreeNode& node = tree.nodes[static_cast<std::size_t>(stack_.back())];
     stack_.pop_back();
-    if (node.exitance_lm_m2 <= 0.0) continue;
+    if (node.abs_exitance_lm_m2 <= 0.0) continue;
     const Vec3 to_node = node.centroid - point;
     const double distance = to_node.norm();
     const bool far = node.diameter_m < gather_.far_ratio * distance;
@@ -163,7 +163,7 @@ void EmitterIlluminance::gather_near_leaf(const EmitterSurfaceTree& tree,
     for (std::size_t b = 0; b < nb; ++b) {
       double m = 0.0;
       for (std::size_t v = 0; v < nv; ++v) m += weights[v] * leaf.vertex_exitance_bands[v * nb + b];
-      out[b] += std::max(0.0, m) * ff;
+      out[b] += (tree.signed_exitance ? m : std::max(0.0, m)) * ff;
     }
   }
 }

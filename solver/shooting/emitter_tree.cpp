@@ -1,18 +1,21 @@
 #include "solver/shooting/emitter_tree.hpp"
 
+#include <algorithm>
+
 #include "solver/mesh/union_mesh.hpp"
 
 namespace imrad {
+namespace {
 
-EmitterSurfaceTree build_emitter_tree(int surface_id, const Vec3& normal,
-                                      const std::vector<Polygon>& pieces,
-                                      const std::vector<const InteractionMesh*>& incoming,
-                                      const std::vector<double>& reflectance,
-                                      const std::vector<double>& emitted_exitance,
-                                      const std::vector<double>& weights) {
+// Meshes [0, positive) add, the rest subtract.
+EmitterSurfaceTree build_tree(int surface_id, const Vec3& normal, const std::vector<Polygon>& pieces,
+                              const std::vector<const InteractionMesh*>& meshes, std::size_t positive,
+                              const std::vector<double>& reflectance,
+                              const std::vector<double>& emitted_exitance,
+                              const std::vector<double>& weights, DeltaPart part) {
   const int bands = static_cast<int>(weights.size());
   const auto nb = static_cast<std::size_t>(bands);
-  const UnionTree tree = build_union_tree(pieces, normal, incoming, bands, true);
+  const UnionTree tree = build_union_tree(pieces, normal, meshes, bands, true);
 
   EmitterSurfaceTree out;
   out.surface_id = surface_id;
@@ -42,16 +45,20 @@ EmitterSurfaceTree build_emitter_tree(int surface_id, const Vec3& normal,
       const std::size_t nv = u.polygon.size();
       e.vertex_exitance_bands.assign(nv * nb, 0.0);
       for (std::size_t v = 0; v < nv; ++v) {
-        if (u.values.empty()) {
-          std::fill(e_bands.begin(), e_bands.end(), 0.0);
-        } else {
-          tree.sum_at_vertex(u, v, e_bands);
-        }
+        std::fill(e_bands.begin(), e_bands.end(), 0.0);
+        for (std::size_t k = 0; k < tree.mesh_count && !u.values.empty(); ++k)
+          for (std::size_t b = 0; b < nb; ++b)
+            e_bands[b] += (k < positive ? 1.0 : -1.0) * u.values[(k * nv + v) * nb + b];
+        double abs_m = 0.0;
         for (std::size_t b = 0; b < nb; ++b) {
-          const double m = reflectance[b] * e_bands[b] + emitted_exitance[b];
+          double m = reflectance[b] * e_bands[b] + emitted_exitance[b];
+          if (part == DeltaPart::positive) m = std::max(m, 0.0);
+          if (part == DeltaPart::negative) m = std::min(m, 0.0);
           e.vertex_exitance_bands[v * nb + b] = m;
           e.exitance_bands[b] += m / static_cast<double>(nv);
+          abs_m += weights[b] * m;
         }
+        e.abs_exitance_lm_m2 += std::abs(abs_m) / static_cast<double>(nv);
       }
     } else {
       const auto& a = out.nodes[static_cast<std::size_t>(u.first_child)];
@@ -60,6 +67,8 @@ EmitterSurfaceTree build_emitter_tree(int surface_id, const Vec3& normal,
       for (std::size_t b = 0; b < nb; ++b)
         e.exitance_bands[b] =
             area > 0.0 ? (a.exitance_bands[b] * a.area_m2 + c.exitance_bands[b] * c.area_m2) / area : 0.0;
+      e.abs_exitance_lm_m2 =
+          area > 0.0 ? (a.abs_exitance_lm_m2 * a.area_m2 + c.abs_exitance_lm_m2 * c.area_m2) / area : 0.0;
     }
     for (std::size_t b = 0; b < nb; ++b) e.exitance_lm_m2 += weights[b] * e.exitance_bands[b];
   }
@@ -68,7 +77,35 @@ EmitterSurfaceTree build_emitter_tree(int surface_id, const Vec3& normal,
     for (std::size_t b = 0; b < nb; ++b)
       out.flux_bands[b] += out.nodes[r].exitance_bands[b] * out.nodes[r].area_m2;
   for (std::size_t b = 0; b < nb; ++b) out.flux_lm += weights[b] * out.flux_bands[b];
+  for (std::size_t r = 0; r < out.root_count; ++r)
+    out.abs_flux_lm += out.nodes[r].abs_exitance_lm_m2 * out.nodes[r].area_m2;
+  out.signed_exitance = positive < meshes.size();
   return out;
+}
+
+}  // namespace
+
+EmitterSurfaceTree build_emitter_tree(int surface_id, const Vec3& normal,
+                                      const std::vector<Polygon>& pieces,
+                                      const std::vector<const InteractionMesh*>& incoming,
+                                      const std::vector<double>& reflectance,
+                                      const std::vector<double>& emitted_exitance,
+                                      const std::vector<double>& weights) {
+  return build_tree(surface_id, normal, pieces, incoming, incoming.size(), reflectance, emitted_exitance,
+                    weights, DeltaPart::whole);
+}
+
+EmitterSurfaceTree build_emitter_delta_tree(int surface_id, const Vec3& normal,
+                                            const std::vector<Polygon>& pieces,
+                                            const std::vector<const InteractionMesh*>& incoming,
+                                            const std::vector<const InteractionMesh*>& residual,
+                                            const std::vector<double>& reflectance,
+                                            const std::vector<double>& weights, DeltaPart part) {
+  std::vector<const InteractionMesh*> meshes = incoming;
+  meshes.insert(meshes.end(), residual.begin(), residual.end());
+  const std::vector<double> no_emission(weights.size(), 0.0);
+  return build_tree(surface_id, normal, pieces, meshes, incoming.size(), reflectance, no_emission, weights,
+                    part);
 }
 
 }  // namespace imrad

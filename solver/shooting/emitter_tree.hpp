@@ -17,6 +17,7 @@ struct EmitterTreeNode {
   double area_m2 = 0.0;
   std::vector<double> exitance_bands;  // mean over the node, lm/m² per band
   double exitance_lm_m2 = 0.0;         // photometric
+  double abs_exitance_lm_m2 = 0.0;     // mean of |M| (photometric): zero when nothing is sent
   std::int32_t first_child = -1;
   // Leaves: the exitance at each vertex (vertex × bands), for near-field gathers that follow
   // its linear variation.
@@ -30,7 +31,9 @@ struct EmitterSurfaceTree {
   std::vector<EmitterTreeNode> nodes;  // roots first
   std::size_t root_count = 0;
   bool luminous = false;              // emits by itself: visibility always by subdivision
+  bool signed_exitance = false;       // a change of exitance (delta shot): M may be negative
   double flux_lm = 0.0;               // photometric ∫ M dA
+  double abs_flux_lm = 0.0;           // photometric ∫ |M| dA
   std::vector<double> flux_bands;
 };
 
@@ -42,5 +45,17 @@ EmitterSurfaceTree build_emitter_tree(int surface_id, const Vec3& normal,
                                       const std::vector<double>& reflectance,
                                       const std::vector<double>& emitted_exitance,
                                       const std::vector<double>& weights);
+
+// What the surface sends more (or less) than at its layer's latest shot: M = ρ Σ (IM − RM)
+// over the layers, RM(·,S) being what S had when its layer last shot (a delta shot); or its
+// positive or negative part (vertex values clamped: the parts add up to the whole exactly).
+enum class DeltaPart { whole, positive, negative };
+EmitterSurfaceTree build_emitter_delta_tree(int surface_id, const Vec3& normal,
+                                            const std::vector<Polygon>& pieces,
+                                            const std::vector<const InteractionMesh*>& incoming,
+                                            const std::vector<const InteractionMesh*>& residual,
+                                            const std::vector<double>& reflectance,
+                                            const std::vector<double>& weights,
+                                            DeltaPart part = DeltaPart::whole);
 
 }  // namespace imrad

@@ -17,7 +17,7 @@ EscapeEstimate estimate_escape(const EmitterSurfaceTree& tree, const RayCaster& 
   std::vector<std::uint8_t> blocked;
   for (std::size_t i = 0; i < tree.nodes.size(); ++i) {
     const EmitterTreeNode& leaf = tree.nodes[i];
-    if (leaf.first_child >= 0 || leaf.exitance_lm_m2 <= 0.0) continue;
+    if (leaf.first_child >= 0 || leaf.abs_exitance_lm_m2 <= 0.0) continue;  // signed: a change
     batch.clear();
     // A k × k stratified cosine-weighted set, rotated per leaf (golden angle) to decorrelate.
     const double rotation = 2.399963229728653 * static_cast<double>(i);

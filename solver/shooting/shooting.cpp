@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cmath>
 
+#include "solver/mesh/mesh_sum.hpp"
 #include "solver/shooting/escape_estimate.hpp"
 #include "solver/shooting/residues.hpp"
 
@@ -25,12 +26,13 @@ struct ReceiverOutcome {
   std::uint64_t rays = 0;
 };
 
-// IM(l,R) built from `sources` for every active receiver; counters summed into stats in
-// receiver order, so totals do not depend on scheduling.
-std::vector<ReceiverOutcome> build_meshes(SolverState& state, const EmitterSet& sources,
-                                          double threshold) {
+// IM(l,R) built from `sources` for every active receiver (`absolute_floor_lux` per receiver,
+// empty: none); counters summed into stats in receiver order, so totals do not depend on
+// scheduling.
+std::vector<ReceiverOutcome> build_meshes(SolverState& state, const EmitterSet& sources, double threshold,
+                                          const std::vector<double>& absolute_floor_lux = {}) {
   const auto& receivers = state.receivers();
-  const RefinementSettings refinement = state.refinement(threshold);
+  const RefinementSettings shared_refinement = state.refinement(threshold);
   std::vector<ReceiverOutcome> outcomes(receivers.size());
   tbb::parallel_for(std::size_t{0}, receivers.size(), [&](std::size_t i) {
     const ReceiverSurface& r = receivers[i];
@@ -39,6 +41,8 @@ std::vector<ReceiverOutcome> build_meshes(SolverState& state, const EmitterSet& 
     EmitterIlluminance source(sources, state.bands(), r.normal, r.pieces, r.surface_id,
                               state.rays(), state.visibility(), state.gather(), out.cull);
     if (source.nothing_reaches()) return;
+    RefinementSettings refinement = shared_refinement;
+    if (!absolute_floor_lux.empty()) refinement.absolute_floor_lux = absolute_floor_lux[i];
     out.mesh = std::make_unique<InteractionMesh>(
         build_interaction_mesh(r.pieces, r.normal, source, refinement, out.build));
     out.rays = source.shadow_rays();
@@ -52,6 +56,63 @@ std::vector<ReceiverOutcome> build_meshes(SolverState& state, const EmitterSet& 
     stats.rays_cast += out.rays;
   }
   return outcomes;
+}
+
+// After layer l shot: res(l,R) everywhere, res(·,R) for R in l (RM just copied).
+void update_residues_after_shot(SolverState& state, int l) {
+  const auto& receivers = state.receivers();
+  const auto& weights = state.photopic_weights();
+  tbb::parallel_for(std::size_t{0}, receivers.size(), [&](std::size_t i) {
+    const ReceiverSurface& r = receivers[i];
+    const int s = r.surface_id;
+    if (r.layer == l) {
+      for (std::size_t e = 0; e < state.layer_count(); ++e) {
+        const int ei = static_cast<int>(e);
+        state.set_residue(ei, s,
+                          residual_flux(state.mesh(ei, s), state.residual_mesh(ei, s), r, weights).absolute_lm);
+      }
+    } else {
+      state.set_residue(l, s, residual_flux(state.mesh(l, s), state.residual_mesh(l, s), r, weights).absolute_lm);
+    }
+  });
+}
+
+// Rescales a reflected shot's meshes so that what the receivers got is what the layer sent
+// minus what escaped (EnergyConservation). A delta shot's quantities are signed: its sent
+// flux must not be a near-cancellation (a sun patch gone here, come there), where the ratio
+// means nothing.
+void conserve_energy(SolverState& state, const EmitterSet& sources, double sent_lm,
+                     const EnergyConservation& conservation, std::vector<ReceiverOutcome>& outcomes) {
+  Stats& stats = state.stats();
+  const auto& weights = state.photopic_weights();
+  std::vector<EscapeEstimate> escapes(sources.surfaces.size());
+  tbb::parallel_for(std::size_t{0}, sources.surfaces.size(), [&](std::size_t k) {
+    escapes[k] = estimate_escape(*sources.surfaces[k], state.rays(), state.visibility().ray_epsilon_m,
+                                 100.0 * state.scene_diameter_m(), conservation.rays_per_leaf);
+  });
+  double escaped = 0.0, received = 0.0, sent_abs = 0.0;
+  for (const EscapeEstimate& e : escapes) {
+    escaped += e.escaped_lm;
+    stats.rays_cast += e.rays;
+  }
+  for (const auto& t : sources.surfaces) sent_abs += t->abs_flux_lm;
+  const std::vector<double> ones(static_cast<std::size_t>(state.bands()), 1.0);
+  for (const ReceiverOutcome& out : outcomes)
+    if (out.mesh) received += weighted_flux_lm(*out.mesh, ones, weights);
+  auto& energy = stats.energy_lm;
+  if (std::abs(sent_lm) < 0.5 * sent_abs || received * sent_lm <= 0.0) {
+    energy["renormalisations_refused"] += 1.0;
+    return;
+  }
+  const double factor = (sent_lm - escaped) / received;
+  if (std::abs(factor - 1.0) <= conservation.max_correction) {
+    for (ReceiverOutcome& out : outcomes)
+      if (out.mesh) out.mesh->scale(std::vector<double>(static_cast<std::size_t>(state.bands()), factor));
+    energy["renormalisation_max_percent"] =
+        std::max(energy["renormalisation_max_percent"], 100.0 * std::abs(factor - 1.0));
+  } else {
+    energy["renormalisations_refused"] += 1.0;
+  }
 }
 
 int pick_layer(const SolverState& state) {
@@ -91,51 +152,13 @@ double shoot_layer(SolverState& state, int l, double threshold,
 
   const auto& receivers = state.receivers();
   std::vector<ReceiverOutcome> outcomes = build_meshes(state, sources, threshold);
-  Stats& stats = state.stats();
   const auto& weights = state.photopic_weights();
   bool direct = !sources.luminaires.empty() || sources.natural.part != NaturalLight::Part::none;
   for (const auto& t : sources.surfaces) direct = direct || t->luminous;
-  if (conservation.enabled && !direct && sent_lm > 0.0) {
-    std::vector<EscapeEstimate> escapes(sources.surfaces.size());
-    tbb::parallel_for(std::size_t{0}, sources.surfaces.size(), [&](std::size_t k) {
-      escapes[k] = estimate_escape(*sources.surfaces[k], state.rays(), state.visibility().ray_epsilon_m,
-                                   100.0 * state.scene_diameter_m(), conservation.rays_per_leaf);
-    });
-    double escaped = 0.0, received = 0.0;
-    for (const EscapeEstimate& e : escapes) {
-      escaped += e.escaped_lm;
-      stats.rays_cast += e.rays;
-    }
-    const std::vector<double> ones(static_cast<std::size_t>(state.bands()), 1.0);
-    for (const ReceiverOutcome& out : outcomes)
-      if (out.mesh) received += weighted_flux_lm(*out.mesh, ones, weights);
-    const double factor = received > 0.0 ? (sent_lm - escaped) / received : 1.0;
-    auto& energy = stats.energy_lm;
-    if (std::abs(factor - 1.0) <= conservation.max_correction) {
-      for (ReceiverOutcome& out : outcomes)
-        if (out.mesh) out.mesh->scale(std::vector<double>(static_cast<std::size_t>(state.bands()), factor));
-      energy["renormalisation_max_percent"] =
-          std::max(energy["renormalisation_max_percent"], 100.0 * std::abs(factor - 1.0));
-    } else {
-      energy["renormalisations_refused"] += 1.0;
-    }
-  }
+  if (conservation.enabled && !direct && sent_lm > 0.0) conserve_energy(state, sources, sent_lm, conservation, outcomes);
   for (std::size_t i = 0; i < receivers.size(); ++i)
     state.set_mesh(l, receivers[i].surface_id, std::move(outcomes[i].mesh));
-  // Residues that changed: res(l,R) everywhere, res(·,R) for R in l (RM just copied).
-  tbb::parallel_for(std::size_t{0}, receivers.size(), [&](std::size_t i) {
-    const ReceiverSurface& r = receivers[i];
-    const int s = r.surface_id;
-    if (r.layer == l) {
-      for (std::size_t e = 0; e < state.layer_count(); ++e) {
-        const int ei = static_cast<int>(e);
-        state.set_residue(ei, s,
-                          residual_flux(state.mesh(ei, s), state.residual_mesh(ei, s), r, weights).absolute_lm);
-      }
-    } else {
-      state.set_residue(l, s, residual_flux(state.mesh(l, s), state.residual_mesh(l, s), r, weights).absolute_lm);
-    }
-  });
+  update_residues_after_shot(state, l);
   if (layer.natural != NaturalLight::Part::none) {
     // Natural light: what entered the scene is what the surfaces received.
     const std::vector<double> ones(static_cast<std::size_t>(state.bands()), 1.0);
@@ -149,6 +172,57 @@ double shoot_layer(SolverState& state, int l, double threshold,
   layer.shots += 1;
   layer.last_threshold = threshold;
   layer.sent_flux_lm = sent_lm;
+  return seconds_since(start);
+}
+
+double shoot_layer_delta(SolverState& state, int l, double threshold, const EnergyConservation& conservation) {
+  const auto start = Clock::now();
+  LayerRecord& layer = state.layer(l);
+  // ρ Σ (IM − RM), taken before RM(·,R) ← IM(·,R) for R in l makes it zero.
+  std::vector<EmitterSet> parts{state.delta_emitter_set(l)};
+  double sent_lm = 0.0, sent_abs_lm = 0.0;
+  for (const auto& t : parts.front().surfaces) {
+    sent_lm += t->flux_lm;
+    sent_abs_lm += t->abs_flux_lm;
+  }
+  // A change of both signs (a sun patch gone here, come there) is shot as its positive and its
+  // negative part, each renormalised on its own: the kernels lose a fraction of |ΔM|, which a
+  // rescale of the net ΔM cannot restore (measured: 1.5 klm of a net 8.9 klm lost, of 64 klm
+  // moved, after the sun went from 10° to 3°).
+  if (std::abs(sent_lm) < 0.98 * sent_abs_lm)
+    parts = {state.delta_emitter_set(l, DeltaPart::positive), state.delta_emitter_set(l, DeltaPart::negative)};
+  for (int s : layer.surfaces) state.copy_meshes_into_residual(s);
+
+  const auto& receivers = state.receivers();
+  const auto& weights = state.photopic_weights();
+  const std::vector<double> ones(static_cast<std::size_t>(state.bands()), 1.0);
+  // ΔIM is refined to the accuracy a full shot at `threshold` gives IM(l,R): relative to
+  // IM(l,R)'s mean illuminance, not to ΔIM's own (signed, often crossing zero) values.
+  std::vector<double> floors(receivers.size(), 0.0);
+  for (std::size_t i = 0; i < receivers.size(); ++i)
+    if (const InteractionMesh* m = state.mesh(l, receivers[i].surface_id); m && receivers[i].area_m2 > 0.0)
+      floors[i] = std::abs(weighted_flux_lm(*m, ones, weights)) / receivers[i].area_m2;
+  std::vector<std::unique_ptr<InteractionMesh>> sums(receivers.size());
+  for (std::size_t i = 0; i < receivers.size(); ++i)
+    if (const InteractionMesh* old = state.mesh(l, receivers[i].surface_id)) sums[i] = std::make_unique<InteractionMesh>(*old);
+  for (const EmitterSet& part : parts) {
+    if (part.empty()) continue;
+    double part_lm = 0.0;
+    for (const auto& t : part.surfaces) part_lm += t->flux_lm;
+    std::vector<ReceiverOutcome> outcomes = build_meshes(state, part, threshold, floors);
+    if (conservation.enabled && part_lm != 0.0) conserve_energy(state, part, part_lm, conservation, outcomes);
+    tbb::parallel_for(std::size_t{0}, receivers.size(), [&](std::size_t i) {
+      if (!outcomes[i].mesh) return;
+      sums[i] = sums[i] ? std::make_unique<InteractionMesh>(sum_meshes(*sums[i], *outcomes[i].mesh))
+                        : std::move(outcomes[i].mesh);
+    });
+  }
+  for (std::size_t i = 0; i < receivers.size(); ++i)
+    if (sums[i]) state.set_mesh(l, receivers[i].surface_id, std::move(sums[i]));
+  update_residues_after_shot(state, l);
+  layer.shots += 1;
+  layer.last_threshold = threshold;
+  layer.sent_flux_lm += sent_lm;
   return seconds_since(start);
 }
 
@@ -179,6 +253,8 @@ void solve(SolverState& state, const ShootingOptions& options) {
   Stats& stats = state.stats();
   const double source_flux = state.total_source_flux_lm();
   auto ratio = [&] { return source_flux > 0.0 ? state.total_residue() / source_flux : 0.0; };
+  const double target = options.target_ratio > 0.0 ? std::min(settings.convergence, options.target_ratio)
+                                                   : settings.convergence;
 
   // A solve continues the iteration count of earlier ones (propagation after a change).
   int iteration = stats.iterations;
@@ -198,8 +274,8 @@ void solve(SolverState& state, const ShootingOptions& options) {
       e.shot_s = shot_s;
       // Remaining iterations from the last step's rate of decrease (log-linear).
       const double r = stats.convergence_ratio;
-      if (r > settings.convergence && previous_ratio > r && r > 0.0) {
-        const double steps = std::log(settings.convergence / r) / std::log(r / previous_ratio);
+      if (r > target && previous_ratio > r && r > 0.0) {
+        const double steps = std::log(target / r) / std::log(r / previous_ratio);
         e.estimate_s = steps * e.elapsed_s / std::max(1, iteration - first_iteration);
       }
       options.progress(e);
@@ -213,7 +289,7 @@ void solve(SolverState& state, const ShootingOptions& options) {
   double schedule = options.multigrid ? std::max(settings.relative_error, options.coarsest_threshold)
                                       : settings.relative_error;
   stats.stop_reason = source_flux > 0.0 ? "converged" : "no_sources";
-  while (source_flux > 0.0 && ratio() >= settings.convergence) {
+  while (source_flux > 0.0 && ratio() >= target) {
     if (iteration - first_iteration >= settings.max_iterations) {
       stats.stop_reason = "max_iterations";
       break;
@@ -226,9 +302,16 @@ void solve(SolverState& state, const ShootingOptions& options) {
     const double threshold = !layer.sources_shot && layer.source_flux_lm > 0.0
                                  ? settings.relative_error
                                  : schedule;
+    // A change's propagation: layers already at the final threshold send only the change.
+    const bool delta = options.delta_shots && layer.shots > 0 && !layer.surfaces.empty() &&
+                       layer.natural == NaturalLight::Part::none &&
+                       (layer.sources_shot || layer.source_flux_lm <= 0.0) &&
+                       layer.last_threshold <= settings.relative_error * (1.0 + 1e-9);
     ++iteration;
-    const double shot_s = shoot_layer(state, l, threshold);
-    report("shoot", l, threshold, shot_s);
+    const double shot_s = delta ? shoot_layer_delta(state, l, settings.relative_error)
+                                : shoot_layer(state, l, threshold);
+    if (delta) ++stats.delta_shots;
+    report(delta ? "delta" : "shoot", l, delta ? settings.relative_error : threshold, shot_s);
     const double now = ratio();
     if (now < 0.98 * best_ratio) {
       best_ratio = now;

@@ -26,6 +26,16 @@ struct ShootingOptions {
   // Stop when the residue ratio has not reached a new low (by 2%) for this many shots once
   // the threshold is final: re-meshing noise is then all that is left.
   int stall_iterations = 12;
+  // Propagation after a change: a layer that has shot at the final threshold shoots what it
+  // sends more or less than then (ρ Σ (IM − RM), signed) and adds the result to IM(l,·),
+  // instead of recomputing IM(l,·) whole (shoot_layer_delta). Off: every shot recomputes.
+  bool delta_shots = false;
+  // What apply_change propagates with: delta shots (default) or, as the paper does, whole
+  // re-shoots (for comparisons).
+  bool delta_propagation = true;
+  // Stop below this residue ratio when it is lower than the settings' convergence (0: the
+  // settings'): a change's propagation leaves the state as converged as it found it.
+  double target_ratio = 0.0;
 };
 
 // Reflected shots are rescaled so that what the receivers got equals what the layer sent
@@ -48,6 +58,18 @@ double multigrid_threshold(double residue_ratio, const SolverSettings& settings,
 // every receiver R and res(·,·) updated. Returns the wall time in seconds.
 double shoot_layer(SolverState& state, int l, double threshold,
                    const EnergyConservation& conservation = {});
+
+// Propagation after a change (ShootingOptions::delta_shots): RM(·,R) ← IM(·,R) for R in l
+// after the exitance change ρ Σ (IM − RM) of l's surfaces was taken; ΔIM(l,R) is built from
+// it with differences below `threshold` × IM(l,R)'s mean illuminance counting as agreement
+// (the accuracy a full shot gives IM(l,R)), and IM(l,R) ← IM(l,R) + ΔIM(l,R). Linear in the
+// exitance, so equal to a full re-shoot up to that accuracy; no re-meshing noise enters the
+// residues. Rescaled by EnergyConservation on its own sent, escaped and received flux (not by
+// the factor of the layer's latest whole shot: that was measured to overshoot, +1.25% after a
+// wall colour change in a box). A change of both signs is shot as its positive and its
+// negative part, each renormalised on its own. Returns the wall time in seconds.
+double shoot_layer_delta(SolverState& state, int l, double threshold,
+                         const EnergyConservation& conservation = {});
 
 // Dynamic change "add" (paper §3.3): whether any light of layer `l` reaches one of `surfaces`,
 // on either side (the paper's "layers which effectively view the added object", which

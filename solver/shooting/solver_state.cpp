@@ -384,6 +384,30 @@ EmitterSet SolverState::emitter_set(int l, bool with_reflection) const {
   return set;
 }
 
+EmitterSet SolverState::delta_emitter_set(int l, DeltaPart part) const {
+  const LayerRecord& layer = this->layer(l);
+  EmitterSet set;
+  std::vector<std::shared_ptr<const EmitterSurfaceTree>> trees(layer.surfaces.size());
+  tbb::parallel_for(std::size_t{0}, layer.surfaces.size(), [&](std::size_t k) {
+    const ReceiverSurface& r = receivers_[static_cast<std::size_t>(layer.surfaces[k])];
+    if (r.removed || !r.reflects()) return;
+    // Only the layers whose light on R changed (res(E,R) > 0): the others cancel.
+    std::vector<const InteractionMesh*> incoming, residual;
+    for (std::size_t e = 0; e < layers_.size(); ++e) {
+      if (!(residue(static_cast<int>(e), r.surface_id) > 0.0)) continue;
+      incoming.push_back(mesh(static_cast<int>(e), r.surface_id));
+      residual.push_back(residual_mesh(static_cast<int>(e), r.surface_id));
+    }
+    if (incoming.empty()) return;
+    auto tree = std::make_shared<EmitterSurfaceTree>(build_emitter_delta_tree(
+        r.surface_id, r.normal, r.pieces, incoming, residual, r.reflectance, weights_, part));
+    if (tree->abs_flux_lm > 0.0) trees[k] = std::move(tree);
+  });
+  for (auto& t : trees)
+    if (t) set.surfaces.push_back(std::move(t));
+  return set;
+}
+
 void SolverState::copy_meshes_into_residual(int surface) {
   for (std::size_t l = 0; l < layers_.size(); ++l) {
     const InteractionMesh* m = mesh(static_cast<int>(l), surface);

@@ -71,6 +71,9 @@ class SolverState {
   // exitance ρ E + M from the current meshes. Built in parallel; `with_reflection` false gives
   // the luminous part only (direct light).
   EmitterSet emitter_set(int l, bool with_reflection) const;
+  // What layer `l` sends more (or less) than at its latest shot: emitter trees of exitance
+  // ρ Σ (IM − RM) on its surfaces, signed; no luminaires, no natural light (a delta shot).
+  EmitterSet delta_emitter_set(int l, DeltaPart part = DeltaPart::whole) const;
 
   // IM(E,R) and RM(E,R); null when absent.
   const InteractionMesh* mesh(int l, int surface) const { return at(meshes_, l, surface).get(); }

@@ -238,5 +238,69 @@ TEST(DynamicChanges, ASequenceOfMixedChangesMatchesScratch) {
   EXPECT_LT(rms_relative(probe(state, probes()), probe(scratch, probes())), 0.01);
 }
 
+TEST(DynamicChanges, ADimmedLuminaireKeepsItsFluxWhenItsPhotometryChanges) {
+  // scale_flux gives the luminaire a flux, which a later set_photometry keeps (as it keeps a
+  // scene's `lumens`): the scratch scene is the new distribution at the dimmed flux.
+  const Scene before = office();
+  SolverState state(before, before.solver);
+  solve(state, ShootingOptions{});
+  const int lamp = before.find_layer("lamp");
+  ASSERT_GE(lamp, 0);
+  const double flux = state.layer(lamp).luminaires.at(0).luminaire.distribution.total_flux_lm();
+  ChangeSpec dim, swap;
+  dim.op = "scale_flux";
+  dim.luminaire = "lamp";
+  dim.values = {0.5};
+  swap.op = "set_photometry";
+  swap.luminaire = "lamp";
+  swap.photometry = lambertian_photometry(400.0);
+  apply_change(state, dim, ShootingOptions{});
+  apply_change(state, swap, ShootingOptions{});
+  EXPECT_NEAR(state.layer(lamp).luminaires.at(0).luminaire.distribution.total_flux_lm(), 0.5 * flux, 1e-9 * flux);
+  Scene after = office();
+  after.luminaires[0].photometry = lambertian_photometry(400.0);
+  after.luminaires[0].lumens = 0.5 * flux;
+  SolverState scratch(after, after.solver);
+  solve(scratch, ShootingOptions{});
+  EXPECT_LT(rms_relative(probe(state, probes()), probe(scratch, probes())), 0.01);
+}
+
+TEST(DynamicChanges, DeltaPropagationShootsOnlyTheChangeAndMatchesAWholeReshoot) {
+  // The same change propagated by delta shots (the default) and by whole re-shoots (the
+  // paper's): both within 1% RMS of scratch and of each other; the delta shots do a fraction
+  // of the illuminance evaluations (a counter, not a time: evaluations are what a shot costs).
+  const Scene before = office();
+  Scene after = office();
+  after.materials[0].reflectance = {0.75};
+  ChangeSpec c;
+  c.op = "set_reflectance";
+  c.layer = "box";
+  c.values = {0.75};
+  SolverState scratch(after, after.solver);
+  solve(scratch, ShootingOptions{});
+  const ProbeResult expected = probe(scratch, probes());
+  std::uint64_t evaluations[2] = {0, 0};
+  ProbeResult got[2];
+  for (int delta = 0; delta < 2; ++delta) {
+    SolverState state(before, before.solver);
+    solve(state, ShootingOptions{});
+    ShootingOptions options;
+    options.delta_propagation = delta == 1;
+    const std::uint64_t before_change = state.stats().illuminance_evaluations;
+    const ChangeStats cs = apply_change(state, c, options);
+    evaluations[delta] = state.stats().illuminance_evaluations - before_change;
+    got[delta] = probe(state, probes());
+    EXPECT_LT(rms_relative(got[delta], expected), 0.01) << "delta " << delta;
+    if (delta == 1) {
+      EXPECT_GT(cs.delta_shots, 0);
+      EXPECT_EQ(cs.delta_shots, cs.iterations);  // every layer had shot at the final threshold
+    } else {
+      EXPECT_EQ(cs.delta_shots, 0);
+    }
+  }
+  EXPECT_LT(rms_relative(got[1], got[0]), 0.01);
+  EXPECT_LT(static_cast<double>(evaluations[1]), 0.5 * static_cast<double>(evaluations[0]));
+}
+
 }  // namespace
 }  // namespace imrad

@@ -35,7 +35,7 @@ Stats sample_stats() {
   s.peak_rss_bytes = 26;
   s.skipped = {27, 28, 29, 30};
   s.energy_lm = {{"emitted", 3000.0}, {"absorbed", 2900.5}};
-  s.changes = {{"set_reflectance", 0.01, 0.5, 3, 4, 5}, {"remove", 0.02, 0.75, 6, 7, 8}};
+  s.changes = {{"set_reflectance", 0.01, 0.5, 3, 4, 5}, {"remove", 0.02, 0.75, 6, 7, 8, 5}};
   return s;
 }
 
@@ -103,7 +103,8 @@ TEST(StatsWriter, JsonHoldsEveryKeyWithItsValue) {
                                              {"propagation_s", 0.75},
                                              {"iterations", 6},
                                              {"meshes_recomputed", 7},
-                                             {"meshes_scaled", 8}}));
+                                             {"meshes_scaled", 8},
+                                             {"delta_shots", 5}}));
   EXPECT_EQ(j["changes"][0]["op"], "set_reflectance");
 }
 

@@ -5,24 +5,13 @@
 #include <cmath>
 #include <functional>
 
+#include "tests/solver/mesh/function_source.hpp"
 #include "tests/solver/test_scenes.hpp"
 
 namespace imrad {
 namespace {
 
-class FunctionSource final : public PointIlluminance {
- public:
-  explicit FunctionSource(std::function<double(const Vec3&)> f) : f_(std::move(f)) {}
-  int band_count() const override { return 1; }
-  void evaluate(std::span<const Vec3> points, std::span<double> out) override {
-    for (std::size_t i = 0; i < points.size(); ++i) out[i] = f_(points[i]);
-    evaluated += points.size();
-  }
-  std::size_t evaluated = 0;
-
- private:
-  std::function<double(const Vec3&)> f_;
-};
+using testing::FunctionSource;
 
 const std::vector<Polygon> kFloor = {testing::rect_z(0, 0, 2, 1, 0, true)};
 
