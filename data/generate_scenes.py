@@ -159,6 +159,44 @@ def main_daylight():
                                    "layer": "cabinet", "material": "wood"}},
     ]
     write("daylit_office_changes", changed)
+    # Three such offices side by side (closed rooms 1 m apart, each its own layers, one sky):
+    # the same changes in the first room. What a change spares is the other rooms' layers
+    # (paper §3.3: only the layers whose light reaches the object re-shoot).
+    geometry, lights = [], []
+    for k in range(3):
+        def rename(g, k=k):
+            g = json.loads(json.dumps(g))
+            g["layer"] = f"{g['layer']}_{k + 1}"
+            for key in ("polygon",):
+                if key in g:
+                    g[key] = [[x + 7.0 * k, y, z] for x, y, z in g[key]]
+            if "box" in g:
+                g["box"]["min"][0] += 7.0 * k
+                g["box"]["max"][0] += 7.0 * k
+            return g
+        geometry += [rename(g) for g in daylit_room(6, 4, 2.8, windows) + table(2.2, 1.4, 3.8, 2.6, 0.76)]
+        lights += [{"name": f"P{k + 1}{i + 1}", "layer": f"panels_{k + 1}",
+                    "photometry": "../photometry/diffuser_wide.ldt",
+                    "position": [x + 7.0 * k, 2.8, 2.7], "aim": [0, 0, -1]} for i, x in enumerate((2.0, 4.0))]
+    write("daylit_offices_changes", {
+        "name": "daylit_offices_changes",
+        "materials": dict(MATERIALS, glazing={"portal": True, "transmittance": 0.78}),
+        "geometry": geometry,
+        "luminaires": lights,
+        "sky": changed["sky"],
+        "grids": changed["grids"],
+        "solver": changed["solver"],
+        "changes": [
+            {"op": "set_reflectance", "layer": "walls_1", "value": 0.7},
+            {"op": "scale_flux", "layer": "panels_1", "factor": 0.5},
+            {"op": "set_photometry", "luminaire": "P11", "photometry": "../photometry/wallwasher_asym.ies"},
+            {"op": "set_sun", "altitude_deg": 3},
+            {"op": "move", "layer": "table_1", "translate": [0.6, 0.3, 0]},
+            {"op": "remove", "layer": "table_1"},
+            {"op": "add", "geometry": {"box": {"min": [0.3, 2.6, 0.0], "max": [1.1, 3.3, 1.2]},
+                                       "layer": "cabinet", "material": "wood"}},
+        ],
+    })
     # Daylight factor: the CIE overcast sky alone, through the same windows.
     write("overcast_daylight_factor", {
         "name": "overcast_daylight_factor",

@@ -53,14 +53,16 @@ int reshoot(SolverState& state, int l) {
   return count_meshes(state, l);
 }
 
-// The layers other than l with a mesh on one of l's surfaces: those whose light l received,
-// and so shadowed.
+// The layers other than l whose light l received (a mesh of some light on one of its
+// surfaces, not one the culling let through that the walls kept dark), and so shadowed.
 std::vector<int> layers_lighting(const SolverState& state, int l) {
   std::vector<int> out;
+  const std::vector<double> ones(static_cast<std::size_t>(state.bands()), 1.0);
   for (std::size_t e = 0; e < state.layer_count(); ++e) {
     if (static_cast<int>(e) == l) continue;
     for (int s : state.layer(l).surfaces)
-      if (state.mesh(static_cast<int>(e), s) != nullptr) {
+      if (const InteractionMesh* m = state.mesh(static_cast<int>(e), s);
+          m != nullptr && weighted_flux_lm(*m, ones, state.photopic_weights()) > 0.0) {
         out.push_back(static_cast<int>(e));
         break;
       }

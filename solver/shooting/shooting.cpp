@@ -115,6 +115,21 @@ void conserve_energy(SolverState& state, const EmitterSet& sources, double sent_
   }
 }
 
+// Forwards evaluations, noting whether any value was positive.
+class LitRecorder final : public PointIlluminance {
+ public:
+  explicit LitRecorder(PointIlluminance& inner) : inner_(inner) {}
+  int band_count() const override { return inner_.band_count(); }
+  void evaluate(std::span<const Vec3> points, std::span<double> out) override {
+    inner_.evaluate(points, out);
+    for (double v : out) lit = lit || v > 0.0;
+  }
+  bool lit = false;
+
+ private:
+  PointIlluminance& inner_;
+};
+
 int pick_layer(const SolverState& state) {
   int best = -1;
   double best_res = 0.0;
@@ -236,11 +251,17 @@ bool layer_reaches(const SolverState& state, int l, std::span<const int> surface
     // passes it), on the front and, as a surface blocks from both sides, on the back.
     std::vector<Polygon> back = r.pieces;
     for (Polygon& p : back) std::reverse(p.begin(), p.end());
+    // Then whether any light gets there (walls between rooms pass the culling): the layer's
+    // illuminance at the vertices and the criterion's samples of an unrefined mesh.
     const auto reaches = [&](const Vec3& normal, const std::vector<Polygon>& pieces) {
       CullCounters cull;
-      const EmitterIlluminance source(sources, state.bands(), normal, pieces, r.surface_id, state.rays(),
-                                      state.visibility(), state.gather(), cull);
-      return !source.nothing_reaches();
+      EmitterIlluminance source(sources, state.bands(), normal, pieces, r.surface_id, state.rays(),
+                                state.visibility(), state.gather(), cull);
+      if (source.nothing_reaches()) return false;
+      LitRecorder recorder(source);
+      MeshBuildCounters counters;
+      build_interaction_mesh(pieces, normal, recorder, state.refinement(1e9), counters);
+      return recorder.lit;
     };
     if (reaches(r.normal, r.pieces) || reaches(-r.normal, back)) return true;
   }

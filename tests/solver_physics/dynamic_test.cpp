@@ -201,6 +201,52 @@ TEST(DynamicChanges, AddReshootsOnlyTheLayersThatReachIt) {
   EXPECT_LT(rms_relative(probe(state, probes()), probe(scratch, probes())), 0.01);
 }
 
+TEST(DynamicChanges, AddSparesTheLayersWhoseLightCannotGetThere) {
+  // Two closed rooms side by side with a lamp each; a shelf added in the first. The second
+  // room's east wall faces the shelf and the shelf lies in the second lamp's cone, so the
+  // shot's plane culling lets both through, but walls stand between: neither re-shoots.
+  Scene before = testing::grey_scene();
+  before.materials = {Material{"wall", {0.5}, 0.0, false, 1.0}};
+  testing::add_inward_box(before, 4.0, 3.0, 2.8, false);  // layer "box", x in [0, 4]
+  before.layers.push_back(Layer{"box2"});
+  const int box2 = static_cast<int>(before.layers.size() - 1);
+  for (int i = 0; i < 6; ++i) {
+    Polygon moved = before.surfaces[static_cast<std::size_t>(i)].vertices;
+    for (Vec3& v : moved) v.x() += 5.0;  // x in [5, 9]
+    before.surfaces.push_back(testing::make_surface(static_cast<int>(before.surfaces.size()), moved, box2, 0));
+  }
+  testing::add_isotropic(before, Vec3(2.0, 1.5, 2.5), 1.0, "lamp_a");
+  before.luminaires.back().photometry = lambertian_photometry(400.0);
+  testing::add_isotropic(before, Vec3(7.0, 1.5, 2.5), 1.0, "lamp_b");
+  before.luminaires.back().photometry = lambertian_photometry(400.0);
+  before.solver.convergence = 2e-3;
+  Scene after = before;
+  after.layers.push_back(Layer{"shelf"});
+  after.surfaces.push_back(testing::make_surface(static_cast<int>(after.surfaces.size()),
+                                                 testing::rect_z(0.3, 0.3, 1.3, 1.0, 1.0, true),
+                                                 static_cast<int>(after.layers.size() - 1), 0));
+  ChangeSpec c;
+  c.op = "add";
+  c.added_surfaces = {after.surfaces.back()};
+  c.added_layer_table = after.layers;
+  c.added_material_table = after.materials;
+
+  SolverState state(before, before.solver);
+  solve(state, ShootingOptions{});
+  const int lamp_a = before.find_layer("lamp_a"), lamp_b = before.find_layer("lamp_b");
+  const int lamp_a_shots = state.layer(lamp_a).shots, lamp_b_shots = state.layer(lamp_b).shots,
+            box2_shots = state.layer(box2).shots;
+  ASSERT_GT(box2_shots, 0);
+  const ChangeStats cs = apply_change(state, c, ShootingOptions{});
+  EXPECT_GT(state.layer(lamp_a).shots, lamp_a_shots);  // its light reaches the shelf
+  EXPECT_EQ(state.layer(lamp_b).shots, lamp_b_shots);
+  EXPECT_EQ(state.layer(box2).shots, box2_shots);       // nor in propagation: nothing changed there
+  EXPECT_GT(cs.meshes_recomputed, 0);
+  SolverState scratch(after, after.solver);
+  solve(scratch, ShootingOptions{});
+  EXPECT_LT(rms_relative(probe(state, probes()), probe(scratch, probes())), 0.01);
+}
+
 TEST(DynamicChanges, MoveRotatesAndTranslatesAndMatchesScratch) {
   const Scene before = office();
   // rotate_deg z 90 about the origin, then translate (3.2, 0, 0.3): the table turns a quarter
