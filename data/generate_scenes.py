@@ -159,6 +159,16 @@ def main_daylight():
                                    "layer": "cabinet", "material": "wood"}},
     ]
     write("daylit_office_changes", changed)
+    def in_first_room(change):
+        """The one office's change on the first room's layers (walls -> walls_1) and luminaires
+        (P1 -> P11); an added object keeps its own new layer."""
+        change = dict(change)
+        if "layer" in change and change["op"] != "add":
+            change["layer"] += "_1"
+        if "luminaire" in change:
+            change["luminaire"] = "P1" + change["luminaire"][1:]
+        return change
+
     # Three such offices side by side (closed rooms 1 m apart, each its own layers, one sky):
     # the same changes in the first room. What a change spares is the other rooms' layers
     # (paper §3.3: only the layers whose light reaches the object re-shoot).
@@ -186,16 +196,7 @@ def main_daylight():
         "sky": changed["sky"],
         "grids": changed["grids"],
         "solver": changed["solver"],
-        "changes": [
-            {"op": "set_reflectance", "layer": "walls_1", "value": 0.7},
-            {"op": "scale_flux", "layer": "panels_1", "factor": 0.5},
-            {"op": "set_photometry", "luminaire": "P11", "photometry": "../photometry/wallwasher_asym.ies"},
-            {"op": "set_sun", "altitude_deg": 3},
-            {"op": "move", "layer": "table_1", "translate": [0.6, 0.3, 0]},
-            {"op": "remove", "layer": "table_1"},
-            {"op": "add", "geometry": {"box": {"min": [0.3, 2.6, 0.0], "max": [1.1, 3.3, 1.2]},
-                                       "layer": "cabinet", "material": "wood"}},
-        ],
+        "changes": [in_first_room(c) for c in changed["changes"]],
     })
     # Daylight factor: the CIE overcast sky alone, through the same windows.
     write("overcast_daylight_factor", {

@@ -217,9 +217,8 @@ double shoot_layer_delta(SolverState& state, int l, double threshold, const Ener
   for (std::size_t i = 0; i < receivers.size(); ++i)
     if (const InteractionMesh* m = state.mesh(l, receivers[i].surface_id); m && receivers[i].area_m2 > 0.0)
       floors[i] = std::abs(weighted_flux_lm(*m, ones, weights)) / receivers[i].area_m2;
+  // IM(l,R) + the parts' ΔIM; null where no part reached R (IM(l,R) stays as it is).
   std::vector<std::unique_ptr<InteractionMesh>> sums(receivers.size());
-  for (std::size_t i = 0; i < receivers.size(); ++i)
-    if (const InteractionMesh* old = state.mesh(l, receivers[i].surface_id)) sums[i] = std::make_unique<InteractionMesh>(*old);
   for (const EmitterSet& part : parts) {
     if (part.empty()) continue;
     double part_lm = 0.0;
@@ -228,8 +227,9 @@ double shoot_layer_delta(SolverState& state, int l, double threshold, const Ener
     if (conservation.enabled && part_lm != 0.0) conserve_energy(state, part, part_lm, conservation, outcomes);
     tbb::parallel_for(std::size_t{0}, receivers.size(), [&](std::size_t i) {
       if (!outcomes[i].mesh) return;
-      sums[i] = sums[i] ? std::make_unique<InteractionMesh>(sum_meshes(*sums[i], *outcomes[i].mesh))
-                        : std::move(outcomes[i].mesh);
+      const InteractionMesh* base = sums[i] ? sums[i].get() : state.mesh(l, receivers[i].surface_id);
+      sums[i] = base ? std::make_unique<InteractionMesh>(sum_meshes(*base, *outcomes[i].mesh))
+                     : std::move(outcomes[i].mesh);
     });
   }
   for (std::size_t i = 0; i < receivers.size(); ++i)

@@ -66,15 +66,23 @@ void expect_matches_scratch(const Scene& before, const Scene& after, const Chang
   }
 }
 
-TEST(DynamicChanges, SetReflectanceScalesAndMatchesScratch) {
-  const Scene before = office();
-  Scene after = office();
-  after.materials[0].reflectance = {0.75};
+// The box's walls from ρ 0.5 to 0.75: the change, and the scene it makes.
+ChangeSpec box_reflectance_change() {
   ChangeSpec c;
   c.op = "set_reflectance";
   c.layer = "box";
   c.values = {0.75};
-  expect_matches_scratch(before, after, c, true);
+  return c;
+}
+
+Scene office_with_brighter_box() {
+  Scene after = office();
+  after.materials[0].reflectance = {0.75};
+  return after;
+}
+
+TEST(DynamicChanges, SetReflectanceScalesAndMatchesScratch) {
+  expect_matches_scratch(office(), office_with_brighter_box(), box_reflectance_change(), true);
 }
 
 TEST(DynamicChanges, ScaleFluxScalesAndMatchesScratch) {
@@ -316,12 +324,8 @@ TEST(DynamicChanges, DeltaPropagationShootsOnlyTheChangeAndMatchesAWholeReshoot)
   // paper's): both within 1% RMS of scratch and of each other; the delta shots do a fraction
   // of the illuminance evaluations (a counter, not a time: evaluations are what a shot costs).
   const Scene before = office();
-  Scene after = office();
-  after.materials[0].reflectance = {0.75};
-  ChangeSpec c;
-  c.op = "set_reflectance";
-  c.layer = "box";
-  c.values = {0.75};
+  const Scene after = office_with_brighter_box();
+  const ChangeSpec c = box_reflectance_change();
   SolverState scratch(after, after.solver);
   solve(scratch, ShootingOptions{});
   const ProbeResult expected = probe(scratch, probes());
