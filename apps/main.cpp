@@ -39,8 +39,8 @@ int main(int argc, char** argv) {
   solve_cmd->add_flag("--no-multigrid", solve.no_multigrid,
                       "shoot every layer at the final threshold (for comparisons)");
   solve_cmd->add_flag("--full-propagation", solve.full_propagation,
-                      "propagate changes by whole re-shoots, as the paper does, not by shooting "
-                      "only what changed (for comparisons)");
+                      "correct and propagate changes by whole re-shoots, as the paper does, not "
+                      "by shooting only what changed where it can change (for comparisons)");
   solve_cmd->add_flag("--quiet", solve.quiet, "no progress output");
   solve_cmd->add_option("--save-state", solve.save_state,
                         "write the solved state (after the changes) to this file");
@@ -55,7 +55,7 @@ int main(int argc, char** argv) {
   change_cmd->add_option("--threads", change.threads, "worker threads, 0 = all cores")
       ->check(CLI::NonNegativeNumber);
   change_cmd->add_flag("--full-propagation", change.full_propagation,
-                       "propagate by whole re-shoots, as the paper does (for comparisons)");
+                       "correct and propagate by whole re-shoots, as the paper does (for comparisons)");
   change_cmd->add_flag("--quiet", change.quiet, "no progress output");
 
   imrad::ProbeArgs probe;
@@ -66,7 +66,8 @@ int main(int argc, char** argv) {
   add_solver_options(probe_cmd, probe.overrides);
   probe_cmd->add_flag("--after-changes", probe.after_changes, "apply the scene's changes first");
   probe_cmd->add_flag("--full-propagation", probe.full_propagation,
-                      "propagate the changes by whole re-shoots, as the paper does (for comparisons)");
+                      "correct and propagate the changes by whole re-shoots, as the paper does (for "
+                      "comparisons)");
   probe_cmd->add_flag("--quiet", probe.quiet, "no progress output");
 
   imrad::ReferenceArgs reference;

@@ -30,7 +30,7 @@ int run_probe(const ProbeArgs& args) {
   SolverState state(scene, settings);
   ShootingOptions options;
   options.progress = printer.callback();
-  options.delta_propagation = !args.full_propagation;
+  options.delta_propagation = options.shaft_reshoots = !args.full_propagation;
   check_changes_for_method(settings, scene, args.after_changes);
   solve_with_method(state, options);
   if (args.after_changes) {

@@ -91,6 +91,7 @@ void write_settings(StateWriter& out, const SolverSettings& s, const ShootingOpt
   out.boolean(o.final_sweep);
   out.i32(o.stall_iterations);
   out.boolean(o.delta_propagation);
+  out.boolean(o.shaft_reshoots);
 }
 
 void read_settings(StateReader& in, SolverSettings& s, ShootingOptions& o) {
@@ -107,6 +108,7 @@ void read_settings(StateReader& in, SolverSettings& s, ShootingOptions& o) {
   o.final_sweep = in.boolean();
   o.stall_iterations = in.i32();
   o.delta_propagation = in.boolean();
+  o.shaft_reshoots = in.boolean();
   if (!(s.relative_error > 0.0 && s.relative_error < 1.0) || s.max_iterations < 0 ||
       s.max_samples_per_patch < 0 || s.threads < 0)
     in.corrupt("solver settings out of range");

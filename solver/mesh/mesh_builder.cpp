@@ -30,6 +30,8 @@ struct Pending {
   Polygon polygon;
   std::vector<Sample> samples;  // inherited from the parent, reused (paper §2.2)
   double dark_floor_lux;
+  std::int32_t old_node = -1;   // a rebuild: the node of the old mesh with this polygon
+  bool kept = false;            // a rebuild: the old node's subtree is copied as it is
 };
 
 class Builder {
@@ -43,17 +45,23 @@ class Builder {
         bands_(source.band_count()),
         mesh_(bands_, normal) {}
 
+  // A rebuild keeps the subtrees of `old` whose polygons `unchanged` accepts.
+  void rebuild_from(const InteractionMesh& old, const std::function<bool(const Polygon&)>& unchanged) {
+    old_ = &old;
+    unchanged_ = &unchanged;
+  }
+
   InteractionMesh run(const std::vector<Polygon>& pieces) {
-    std::vector<Pending> stack;
+    std::vector<Pending> roots;
     for (std::size_t r = 0; r < pieces.size(); ++r) {
-      const auto ids = vertices_for(pieces[r]);
+      const std::int32_t old_root = old_ && r < old_->root_count() ? static_cast<std::int32_t>(r) : -1;
+      const bool keep = keeps(old_root, pieces[r]);
+      const auto ids = keep ? copy_vertices(old_root) : vertices_for(pieces[r]);
       mesh_.add_node(ids, 0, static_cast<int>(r));
+      roots.push_back(Pending{static_cast<std::int32_t>(r), pieces[r], {}, -1.0, old_root, keep});
     }
     mesh_.set_root_count(pieces.size());
-    for (std::size_t r = 0; r < pieces.size(); ++r) {
-      Pending root{static_cast<std::int32_t>(r), pieces[r], {}, -1.0};
-      process_subtree(std::move(root));
-    }
+    for (Pending& root : roots) process_subtree(std::move(root));
     counters_.nodes += mesh_.nodes().size();
     return std::move(mesh_);
   }
@@ -104,6 +112,49 @@ class Builder {
       }
     }
     return ids;
+  }
+
+  // Whether the old node (of the same polygon, -1: none) is kept with its subtree.
+  bool keeps(std::int32_t old_node, const Polygon& polygon) const {
+    return old_node >= 0 && old_->node(static_cast<std::size_t>(old_node)).vertex_count == polygon.size() &&
+           (*unchanged_)(polygon);
+  }
+
+  // Vertex ids of an old node's polygon, with the old mesh's values.
+  std::vector<std::int32_t> copy_vertices(std::int32_t old_node) {
+    std::vector<std::int32_t> ids;
+    std::vector<double> values(static_cast<std::size_t>(bands_));
+    for (std::int32_t v : old_->node_vertex_ids(static_cast<std::size_t>(old_node))) {
+      const Vec3& position = old_->vertex_position(v);
+      const auto it = cache_.find(vertex_key(position));
+      if (it != cache_.end()) {
+        ids.push_back(it->second);
+        continue;
+      }
+      const auto old_values = old_->vertex_values(v);
+      std::copy(old_values.begin(), old_values.end(), values.begin());
+      const std::int32_t id = mesh_.add_vertex(position, values);
+      cache_.emplace(vertex_key(position), id);
+      ids.push_back(id);
+    }
+    return ids;
+  }
+
+  // A kept node: the old node's criterion data and children, copied (depth first, as built).
+  void copy_kept(const Pending& p, std::vector<Pending>& stack) {
+    const InteractionMesh::Node& o = old_->node(static_cast<std::size_t>(p.old_node));
+    mesh_.set_samples(p.node, o.samples);
+    mesh_.set_flux_correction(p.node, o.flux_correction);
+    if (o.first_child < 0) return;
+    const int depth = mesh_.node(static_cast<std::size_t>(p.node)).depth + 1;
+    const int root = mesh_.node(static_cast<std::size_t>(p.node)).root;
+    const auto ids_a = copy_vertices(o.first_child);
+    const auto ids_b = copy_vertices(o.first_child + 1);
+    const std::int32_t a = mesh_.add_node(ids_a, depth, root);
+    const std::int32_t b = mesh_.add_node(ids_b, depth, root);
+    mesh_.set_children(p.node, a);
+    stack.push_back(Pending{b, {}, {}, p.dark_floor_lux, o.first_child + 1, true});
+    stack.push_back(Pending{a, {}, {}, p.dark_floor_lux, o.first_child, true});
   }
 
   int target_samples(double area_m2) const {
@@ -183,6 +234,10 @@ class Builder {
     while (!stack.empty()) {
       Pending p = std::move(stack.back());
       stack.pop_back();
+      if (p.kept) {
+        copy_kept(p, stack);
+        continue;
+      }
       const double longest = longest_edge_length(p.polygon);
       const bool splittable = longest >= settings_.min_sample_distance_m &&
                               mesh_.node(static_cast<std::size_t>(p.node)).depth < settings_.max_depth;
@@ -194,16 +249,22 @@ class Builder {
         continue;
 
       const PolygonSplit halves = split_across_longest_edge(p.polygon, normal_);
-      const auto ids_a = vertices_for(halves.first);
-      const auto ids_b = vertices_for(halves.second);
+      // A rebuild: the old node's children have these polygons (the split depends on the
+      // geometry only); those the predicate accepts are copied, not evaluated.
+      const std::int32_t old_first =
+          p.old_node >= 0 ? old_->node(static_cast<std::size_t>(p.old_node)).first_child : -1;
+      const bool keep_a = keeps(old_first, halves.first);
+      const bool keep_b = old_first >= 0 && keeps(old_first + 1, halves.second);
+      const auto ids_a = keep_a ? copy_vertices(old_first) : vertices_for(halves.first);
+      const auto ids_b = keep_b ? copy_vertices(old_first + 1) : vertices_for(halves.second);
       const int depth = mesh_.node(static_cast<std::size_t>(p.node)).depth + 1;
       const int root = mesh_.node(static_cast<std::size_t>(p.node)).root;
       const std::int32_t a = mesh_.add_node(ids_a, depth, root);
       const std::int32_t b = mesh_.add_node(ids_b, depth, root);
       mesh_.set_children(p.node, a);
 
-      Pending child_a{a, halves.first, {}, p.dark_floor_lux};
-      Pending child_b{b, halves.second, {}, p.dark_floor_lux};
+      Pending child_a{a, halves.first, {}, p.dark_floor_lux, old_first, keep_a};
+      Pending child_b{b, halves.second, {}, p.dark_floor_lux, old_first >= 0 ? old_first + 1 : -1, keep_b};
       const double tolerance = 1e-9 * longest;
       for (const Sample& s : p.samples) {
         if (contains_point(halves.first, normal_, s.position, tolerance))
@@ -224,6 +285,8 @@ class Builder {
   int bands_;
   InteractionMesh mesh_;
   std::unordered_map<VertexKey, std::int32_t, VertexKeyHash> cache_;
+  const InteractionMesh* old_ = nullptr;
+  const std::function<bool(const Polygon&)>* unchanged_ = nullptr;
 };
 
 }  // namespace
@@ -255,6 +318,15 @@ InteractionMesh build_interaction_mesh(const std::vector<Polygon>& pieces, const
                                        PointIlluminance& source, const RefinementSettings& settings,
                                        MeshBuildCounters& counters) {
   Builder builder(normal, source, settings, counters);
+  return builder.run(pieces);
+}
+
+InteractionMesh rebuild_interaction_mesh(const InteractionMesh& old, const std::vector<Polygon>& pieces,
+                                         const Vec3& normal, PointIlluminance& source,
+                                         const RefinementSettings& settings, MeshBuildCounters& counters,
+                                         const std::function<bool(const Polygon&)>& unchanged) {
+  Builder builder(normal, source, settings, counters);
+  builder.rebuild_from(old, unchanged);
   return builder.run(pieces);
 }
 

@@ -3,6 +3,7 @@
 // longest edge until, at every extra sample point on it, the computed illuminance and the one
 // interpolated linearly from the patch vertices agree within the relative threshold.
 #include <cstdint>
+#include <functional>
 #include <span>
 #include <vector>
 
@@ -45,6 +46,20 @@ struct MeshBuildCounters {
 InteractionMesh build_interaction_mesh(const std::vector<Polygon>& pieces, const Vec3& normal,
                                        PointIlluminance& source, const RefinementSettings& settings,
                                        MeshBuildCounters& counters);
+
+// Rebuilds IM(E,R) after a change that left its illuminance unchanged wherever `unchanged`
+// accepts a patch polygon (a shaft test: the change cannot be seen from there). Such a node of
+// `old` is copied with its subtree, values and flux corrections; the rest is built as
+// build_interaction_mesh builds it, whose sample points and splits depend on the geometry
+// only, so the result is the mesh a full build gives (up to a dark floor taken from a root
+// whose brightest value moved). `old` must be a mesh of the same pieces and normal. The
+// copied nodes' sample points are not counted again in sample_points(). (Tried: old values
+// for the samples of re-sampled ancestors outside the change; 7% fewer evaluations in the
+// test, not worth an approximation.)
+InteractionMesh rebuild_interaction_mesh(const InteractionMesh& old, const std::vector<Polygon>& pieces,
+                                         const Vec3& normal, PointIlluminance& source,
+                                         const RefinementSettings& settings, MeshBuildCounters& counters,
+                                         const std::function<bool(const Polygon&)>& unchanged);
 
 // Deterministic candidate sample points inside a convex polygon (Halton 2,3 over its bounding
 // rectangle in the plane), `count` of them at most, from `attempts` tries.

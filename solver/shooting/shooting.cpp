@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <stdexcept>
 
 #include "solver/mesh/mesh_sum.hpp"
 #include "solver/shooting/escape_estimate.hpp"
@@ -26,25 +27,41 @@ struct ReceiverOutcome {
   std::uint64_t rays = 0;
 };
 
+// A re-shoot after a change of geometry: IM(layer,R) is rebuilt from the old one, keeping the
+// patches `unchanged` accepts.
+struct Rebuild {
+  int layer = -1;
+  std::function<bool(std::size_t receiver, const Polygon&)> unchanged;
+};
+
 // IM(l,R) built from `sources` for every active receiver (`absolute_floor_lux` per receiver,
 // empty: none); counters summed into stats in receiver order, so totals do not depend on
 // scheduling.
+// `only` (non-empty): the receivers to build for, the others get none.
 std::vector<ReceiverOutcome> build_meshes(SolverState& state, const EmitterSet& sources, double threshold,
-                                          const std::vector<double>& absolute_floor_lux = {}) {
+                                          const std::vector<double>& absolute_floor_lux = {},
+                                          const std::vector<char>& only = {}, const Rebuild* rebuild = nullptr) {
   const auto& receivers = state.receivers();
   const RefinementSettings shared_refinement = state.refinement(threshold);
   std::vector<ReceiverOutcome> outcomes(receivers.size());
   tbb::parallel_for(std::size_t{0}, receivers.size(), [&](std::size_t i) {
     const ReceiverSurface& r = receivers[i];
     ReceiverOutcome& out = outcomes[i];
-    if (!r.active() || sources.empty()) return;
+    if (!r.active() || sources.empty() || (!only.empty() && !only[i])) return;
     EmitterIlluminance source(sources, state.bands(), r.normal, r.pieces, r.surface_id,
                               state.rays(), state.visibility(), state.gather(), out.cull);
     if (source.nothing_reaches()) return;
     RefinementSettings refinement = shared_refinement;
     if (!absolute_floor_lux.empty()) refinement.absolute_floor_lux = absolute_floor_lux[i];
-    out.mesh = std::make_unique<InteractionMesh>(
-        build_interaction_mesh(r.pieces, r.normal, source, refinement, out.build));
+    const InteractionMesh* old = rebuild ? state.mesh(rebuild->layer, r.surface_id) : nullptr;
+    if (old != nullptr && rebuild->unchanged) {
+      const std::function<bool(const Polygon&)> unchanged = [&](const Polygon& p) { return rebuild->unchanged(i, p); };
+      out.mesh = std::make_unique<InteractionMesh>(
+          rebuild_interaction_mesh(*old, r.pieces, r.normal, source, refinement, out.build, unchanged));
+    } else {
+      out.mesh = std::make_unique<InteractionMesh>(
+          build_interaction_mesh(r.pieces, r.normal, source, refinement, out.build));
+    }
     out.rays = source.shadow_rays();
   });
   Stats& stats = state.stats();
@@ -115,6 +132,23 @@ void conserve_energy(SolverState& state, const EmitterSet& sources, double sent_
   }
 }
 
+// Whether a shot of these sources is direct light (not rescaled by EnergyConservation).
+bool direct_light(const EmitterSet& sources) {
+  bool direct = !sources.luminaires.empty() || sources.natural.part != NaturalLight::Part::none;
+  for (const auto& t : sources.surfaces) direct = direct || t->luminous;
+  return direct;
+}
+
+// A natural light layer's flux is what the surfaces received of it.
+double received_flux_lm(const SolverState& state, int l) {
+  const std::vector<double> ones(static_cast<std::size_t>(state.bands()), 1.0);
+  double received = 0.0;
+  for (const ReceiverSurface& r : state.receivers())
+    if (const InteractionMesh* m = state.mesh(l, r.surface_id))
+      received += weighted_flux_lm(*m, ones, state.photopic_weights());
+  return received;
+}
+
 // Forwards evaluations, noting whether any value was positive.
 class LitRecorder final : public PointIlluminance {
  public:
@@ -167,21 +201,15 @@ double shoot_layer(SolverState& state, int l, double threshold,
 
   const auto& receivers = state.receivers();
   std::vector<ReceiverOutcome> outcomes = build_meshes(state, sources, threshold);
-  const auto& weights = state.photopic_weights();
-  bool direct = !sources.luminaires.empty() || sources.natural.part != NaturalLight::Part::none;
-  for (const auto& t : sources.surfaces) direct = direct || t->luminous;
-  if (conservation.enabled && !direct && sent_lm > 0.0) conserve_energy(state, sources, sent_lm, conservation, outcomes);
+  if (conservation.enabled && !direct_light(sources) && sent_lm > 0.0)
+    conserve_energy(state, sources, sent_lm, conservation, outcomes);
   for (std::size_t i = 0; i < receivers.size(); ++i)
     state.set_mesh(l, receivers[i].surface_id, std::move(outcomes[i].mesh));
   update_residues_after_shot(state, l);
   if (layer.natural != NaturalLight::Part::none) {
     // Natural light: what entered the scene is what the surfaces received.
-    const std::vector<double> ones(static_cast<std::size_t>(state.bands()), 1.0);
-    double received = 0.0;
-    for (const ReceiverSurface& r : receivers)
-      if (const InteractionMesh* m = state.mesh(l, r.surface_id)) received += weighted_flux_lm(*m, ones, weights);
-    layer.source_flux_lm = received;
-    sent_lm = received;
+    layer.source_flux_lm = received_flux_lm(state, l);
+    sent_lm = layer.source_flux_lm;
   }
   layer.sources_shot = true;
   layer.shots += 1;
@@ -238,6 +266,30 @@ double shoot_layer_delta(SolverState& state, int l, double threshold, const Ener
   layer.shots += 1;
   layer.last_threshold = threshold;
   layer.sent_flux_lm += sent_lm;
+  return seconds_since(start);
+}
+
+double reshoot_receivers(SolverState& state, int l, const std::vector<char>& flagged,
+                         const std::function<bool(std::size_t receiver, const Polygon&)>& unchanged) {
+  const auto start = Clock::now();
+  LayerRecord& layer = state.layer(l);
+  const EmitterSet sources = state.last_shot_emitter_set(l);
+  const auto& receivers = state.receivers();
+  if (layer.reflects) throw std::logic_error("reshoot_receivers: a layer that reflects re-shoots whole");
+  const Rebuild rebuild{l, unchanged};
+  std::vector<ReceiverOutcome> outcomes = build_meshes(state, sources, layer.last_threshold, {}, flagged, &rebuild);
+  const auto& weights = state.photopic_weights();
+  for (std::size_t i = 0; i < receivers.size(); ++i) {
+    if (!flagged[i]) continue;
+    const ReceiverSurface& r = receivers[i];
+    state.set_mesh(l, r.surface_id, std::move(outcomes[i].mesh));
+    state.set_residue(l, r.surface_id,
+                      residual_flux(state.mesh(l, r.surface_id), state.residual_mesh(l, r.surface_id), r, weights).absolute_lm);
+  }
+  if (layer.natural != NaturalLight::Part::none) {
+    layer.source_flux_lm = received_flux_lm(state, l);
+    layer.sent_flux_lm = layer.source_flux_lm;
+  }
   return seconds_since(start);
 }
 

@@ -33,6 +33,10 @@ struct ShootingOptions {
   // What apply_change propagates with: delta shots (default) or, as the paper does, whole
   // re-shoots (for comparisons).
   bool delta_propagation = true;
+  // What apply_change corrects remove, add and move with: re-shoots of the layers the object
+  // can shadow limited to the receivers a shaft test flags (default), or, as the paper does,
+  // whole re-shoots (for comparisons).
+  bool shaft_reshoots = true;
   // Stop below this residue ratio when it is lower than the settings' convergence (0: the
   // settings'): a change's propagation leaves the state as converged as it found it.
   double target_ratio = 0.0;
@@ -70,6 +74,16 @@ double shoot_layer(SolverState& state, int l, double threshold,
 // negative part, each renormalised on its own. Returns the wall time in seconds.
 double shoot_layer_delta(SolverState& state, int l, double threshold,
                          const EnergyConservation& conservation = {});
+
+// Dynamic changes of geometry (paper §3.3, narrowed to the receivers a shaft test flags):
+// IM(l,R) is recomputed where `flagged[R]` (indexed like receivers()), from what l sent at its
+// latest shot (SolverState::last_shot_emitter_set), at its latest threshold, so the meshes left
+// alone and the recomputed ones are of one shot; res(l,R) is updated there. For layers of
+// direct light only (l must not reflect: throws std::logic_error). RM is untouched: l has not shot again. With `unchanged` (receiver
+// index, patch polygon: whether the change cannot alter the light there), the old IM(l,R) keeps
+// those patches (rebuild_interaction_mesh). Returns the wall time.
+double reshoot_receivers(SolverState& state, int l, const std::vector<char>& flagged,
+                         const std::function<bool(std::size_t receiver, const Polygon&)>& unchanged = {});
 
 // Dynamic change "add" (paper §3.3): whether any light of layer `l` reaches one of `surfaces`,
 // on either side (the paper's "layers which effectively view the added object", which

@@ -245,9 +245,23 @@ TEST(DynamicChanges, AddSparesTheLayersWhoseLightCannotGetThere) {
   const int lamp_a_shots = state.layer(lamp_a).shots, lamp_b_shots = state.layer(lamp_b).shots,
             box2_shots = state.layer(box2).shots;
   ASSERT_GT(box2_shots, 0);
+  // Surfaces 0, 3 and 5: the first room's floor, north wall and east wall. The shelf can
+  // shadow the first lamp's light on the floor, not on the north wall (y = 3; the shelf lies
+  // at y < 1, the lamp at y = 1.5) nor on the east wall (x = 4; the shelf at x < 1.3, the lamp
+  // at x = 2). A recomputed mesh is built before the old one is freed: another address.
+  const InteractionMesh* floor_a = state.mesh(lamp_a, 0);
+  const InteractionMesh* north_a = state.mesh(lamp_a, 3);
+  const InteractionMesh* east_a = state.mesh(lamp_a, 5);
+  ASSERT_TRUE(floor_a && north_a && east_a);
   const ChangeStats cs = apply_change(state, c, ShootingOptions{});
-  EXPECT_GT(state.layer(lamp_a).shots, lamp_a_shots);  // its light reaches the shelf
+  // Its light reaches the shelf: it lights it and recomputes where the shelf shadows, only.
+  EXPECT_NE(state.mesh(lamp_a, static_cast<int>(after.surfaces.size() - 1)), nullptr);
+  EXPECT_NE(state.mesh(lamp_a, 0), floor_a);
+  EXPECT_EQ(state.mesh(lamp_a, 3), north_a);
+  EXPECT_EQ(state.mesh(lamp_a, 5), east_a);
+  EXPECT_EQ(state.layer(lamp_a).shots, lamp_a_shots);  // corrected, not re-shot whole
   EXPECT_EQ(state.layer(lamp_b).shots, lamp_b_shots);
+  EXPECT_EQ(state.mesh(lamp_b, static_cast<int>(after.surfaces.size() - 1)), nullptr);
   EXPECT_EQ(state.layer(box2).shots, box2_shots);       // nor in propagation: nothing changed there
   EXPECT_GT(cs.meshes_recomputed, 0);
   SolverState scratch(after, after.solver);

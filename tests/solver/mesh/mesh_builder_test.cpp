@@ -106,3 +106,56 @@ TEST(MeshBuilder, CandidateSamplesLieInsideThePolygon) {
 
 }  // namespace
 }  // namespace imrad
+
+namespace imrad {
+namespace {
+
+using Box3 = Eigen::AlignedBox3d;
+
+// A rebuild after a local change (a new shadow in a box of the floor) keeps the patches
+// outside the box and equals a full build of the changed light: the same nodes and, at points
+// all over, the same interpolated values (up to where a shared vertex was first evaluated, 1e-5
+// m inside one patch or another: 1e-6 relative on this smooth field), from fewer evaluations:
+// the box is 4.5% of the floor, but the patches above it (root and ancestors) sample again and
+// the new shadow's outline is refined (measured: 40% of a full build's).
+TEST(MeshBuilder, ARebuildKeepsThePatchesAChangeCannotReachAndEqualsAFullBuild) {
+  const auto before = [](const Vec3& p) {
+    return (p.x() > 0.77 ? 500.0 : 50.0) + 80.0 * p.x() * p.x() + 30.0 * p.y();
+  };
+  const Box3 changed(Vec3(1.45, 0.35, -1.0), Vec3(1.75, 0.65, 1.0));
+  const auto after = [&](const Vec3& p) {
+    const double r = (p - Vec3(1.6, 0.5, 0.0)).norm();
+    return before(p) * (r < 0.12 ? 0.2 : 1.0);
+  };
+  RefinementSettings settings;
+  settings.min_sample_distance_m = 0.02;
+  MeshBuildCounters counters;
+  FunctionSource old_source(before), full_source(after), rebuild_source(after);
+  const InteractionMesh old = build_interaction_mesh(kFloor, Vec3::UnitZ(), old_source, settings, counters);
+  const InteractionMesh full = build_interaction_mesh(kFloor, Vec3::UnitZ(), full_source, settings, counters);
+  const auto unchanged = [&](const Polygon& polygon) {
+    Box3 b;
+    for (const Vec3& v : polygon) b.extend(v);
+    return !b.intersects(changed);
+  };
+  const InteractionMesh rebuilt =
+      rebuild_interaction_mesh(old, kFloor, Vec3::UnitZ(), rebuild_source, settings, counters, unchanged);
+  EXPECT_GT(full.nodes().size(), old.nodes().size());  // the shadow was refined
+  EXPECT_EQ(rebuilt.nodes().size(), full.nodes().size());
+  EXPECT_LT(rebuild_source.evaluated, full_source.evaluated / 2) << full_source.evaluated;
+  std::vector<double> a(1), b(1);
+  for (int i = 0; i < 40; ++i)
+    for (int j = 0; j < 20; ++j) {
+      const Vec3 p(0.025 + 0.05 * i, 0.025 + 0.05 * j, 0.0);
+      full.interpolate(full.find_leaf(0, p), p, a);
+      rebuilt.interpolate(rebuilt.find_leaf(0, p), p, b);
+      EXPECT_NEAR(b[0], a[0], 1e-6 * a[0]) << p.transpose();
+    }
+  double flux_full = 0.0, flux_rebuilt = 0.0;
+  full.integrate(std::span<double>(&flux_full, 1));
+  rebuilt.integrate(std::span<double>(&flux_rebuilt, 1));
+  EXPECT_NEAR(flux_rebuilt, flux_full, 1e-6 * flux_full);
+}
+
+}  // namespace
+}  // namespace imrad

@@ -1,0 +1,94 @@
+#include "solver/dynamic/shadow_shafts.hpp"
+
+#include <tbb/parallel_for.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "solver/kernels/sky_kernel.hpp"
+
+namespace imrad {
+namespace {
+
+Box3 pieces_box(const std::vector<Polygon>& pieces) {
+  Box3 b;
+  for (const Polygon& p : pieces)
+    for (const Vec3& v : p) b.extend(v);
+  return b;
+}
+
+Box3 grown(Box3 b, double margin_m) {
+  b.min().array() -= margin_m;
+  b.max().array() += margin_m;
+  return b;
+}
+
+// Whether any point of `b` lies in front of the plane through `origin` with unit `normal`.
+bool in_front(const Box3& b, const Vec3& origin, const Vec3& normal) {
+  for (int corner = 0; corner < 8; ++corner)
+    if ((b.corner(static_cast<Box3::CornerType>(corner)) - origin).dot(normal) > 0.0) return true;
+  return false;
+}
+
+}  // namespace
+
+std::vector<Box3> surface_boxes(const SolverState& state, std::span<const int> surfaces) {
+  // Rays start and stop a few offsets off surfaces; a millionth of the scene covers roundoff.
+  const double margin_m = 10.0 * state.visibility().ray_epsilon_m + 1e-6 * state.scene_diameter_m();
+  std::vector<Box3> out;
+  for (int s : surfaces)
+    out.push_back(
+        grown(pieces_box(state.receivers()[static_cast<std::size_t>(s)].pieces), margin_m));
+  return out;
+}
+
+ShadowShafts::ShadowShafts(const SolverState& state, int l, std::span<const Box3> object)
+    : state_(state), object_(object.begin(), object.end()), object_for_sun_(object_) {
+  const LayerRecord& layer = state.layer(l);
+  const auto& receivers = state.receivers();
+  for (const LuminaireEmitter& e : layer.luminaires)
+    emitters_.emplace_back(e.luminaire.position, e.luminaire.position);
+  for (int s : layer.surfaces)
+    if (receivers[static_cast<std::size_t>(s)].active())
+      emitters_.push_back(pieces_box(receivers[static_cast<std::size_t>(s)].pieces));
+  for (const PortalOpening& p : state.portals()) openings_.push_back(pieces_box({p.polygon}));
+  sky_ = layer.natural == NaturalLight::Part::sky && state.sky() != nullptr;
+  sun_ =
+      layer.natural == NaturalLight::Part::sun && state.sky() != nullptr && state.sky()->has_sun();
+  if (sun_) sun_direction_ = state.sky()->sun_direction();
+  // Rays to the solar disc's rim leave the beam's axis by its angular radius (with margin).
+  const double rim_m =
+      state.scene_diameter_m() * std::tan((kSunAngularRadiusDeg + 0.05) * std::numbers::pi / 180.0);
+  for (Box3& b : object_for_sun_) b = grown(b, rim_m);
+}
+
+bool ShadowShafts::may_change(const Box3& patch, const Vec3& on_plane, const Vec3& normal) const {
+  for (std::size_t k = 0; k < object_.size(); ++k) {
+    const Box3& o = object_[k];
+    for (const Box3& e : emitters_)
+      if (segments_between_meet(e, patch, o)) return true;
+    if (sky_ && openings_.empty() && in_front(o, on_plane, normal)) return true;
+    if (sky_)
+      for (const Box3& p : openings_)
+        if (rays_through_meet(patch, p, o)) return true;
+    if (sun_ && rays_along_meet(patch, sun_direction_, object_for_sun_[k])) return true;
+  }
+  return false;
+}
+
+bool ShadowShafts::may_change(const Polygon& patch, const Vec3& normal) const {
+  return !patch.empty() && may_change(pieces_box({patch}), patch.front(), normal);
+}
+
+std::vector<char> ShadowShafts::receivers() const {
+  const auto& receivers = state_.receivers();
+  std::vector<char> flagged(receivers.size(), 0);
+  tbb::parallel_for(std::size_t{0}, receivers.size(), [&](std::size_t i) {
+    const ReceiverSurface& r = receivers[i];
+    if (!r.active() || r.pieces.empty()) return;
+    flagged[i] = may_change(pieces_box(r.pieces), r.pieces.front().front(), r.normal) ? 1 : 0;
+  });
+  return flagged;
+}
+
+}  // namespace imrad

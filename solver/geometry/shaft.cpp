@@ -1,0 +1,53 @@
+#include "solver/geometry/shaft.hpp"
+
+#include <algorithm>
+#include <limits>
+
+namespace imrad {
+namespace {
+
+// Whether some t in [t0, t1] has, on every axis k, lo0 + lo1 t ≤ obstacle.max and
+// hi0 + hi1 t ≥ obstacle.min: the moving box (lo(t), hi(t)) overlaps the obstacle.
+bool moving_box_meets(const Vec3& lo0, const Vec3& lo1, const Vec3& hi0, const Vec3& hi1,
+                      const Box3& obstacle, double t0, double t1) {
+  // c + d t ≤ bound over [t0, t1], narrowed.
+  const auto at_most = [&](double c, double d, double bound) {
+    if (d > 0.0)
+      t1 = std::min(t1, (bound - c) / d);
+    else if (d < 0.0)
+      t0 = std::max(t0, (bound - c) / d);
+    else if (c > bound)
+      t1 = -std::numeric_limits<double>::infinity();
+  };
+  for (int k = 0; k < 3; ++k) {
+    at_most(lo0[k], lo1[k], obstacle.max()[k]);
+    at_most(-hi0[k], -hi1[k], -obstacle.min()[k]);
+  }
+  return t0 <= t1;
+}
+
+}  // namespace
+
+bool segments_between_meet(const Box3& a, const Box3& b, const Box3& obstacle) {
+  if (a.isEmpty() || b.isEmpty() || obstacle.isEmpty()) return false;
+  // (1 − t) A + t B: lo = A.min + t (B.min − A.min), hi likewise.
+  return moving_box_meets(a.min(), b.min() - a.min(), a.max(), b.max() - a.max(), obstacle, 0.0,
+                          1.0);
+}
+
+bool rays_through_meet(const Box3& from, const Box3& through, const Box3& obstacle) {
+  if (segments_between_meet(from, through, obstacle)) return true;
+  if (from.isEmpty() || through.isEmpty() || obstacle.isEmpty()) return false;
+  // Beyond `through`, t ≥ 1: (1 − t) ≤ 0 flips A's bounds, lo = (1 − t) A.max + t B.min.
+  return moving_box_meets(from.max(), through.min() - from.max(), from.min(),
+                          through.max() - from.min(), obstacle, 1.0,
+                          std::numeric_limits<double>::infinity());
+}
+
+bool rays_along_meet(const Box3& from, const Vec3& direction, const Box3& obstacle) {
+  if (from.isEmpty() || obstacle.isEmpty()) return false;
+  return moving_box_meets(from.min(), direction, from.max(), direction, obstacle, 0.0,
+                          std::numeric_limits<double>::infinity());
+}
+
+}  // namespace imrad

@@ -1,0 +1,23 @@
+#pragma once
+// Shaft tests (after Haines & Wallace's shaft culling): can an obstacle's box meet a segment
+// (or a ray) between two boxes? Exact for the boxes: the convex hull of boxes A and B is the
+// union over t in [0, 1] of the boxes (1 − t) A + t B, whose bounds are linear in t, so the
+// test is an intersection of intervals of t. A false answer proves no segment is cut.
+#include "solver/geometry/vec.hpp"
+
+namespace imrad {
+
+using Box3 = Eigen::AlignedBox3d;
+
+// Whether a segment from a point of `a` to a point of `b` can pass through `obstacle`.
+bool segments_between_meet(const Box3& a, const Box3& b, const Box3& obstacle);
+
+// Whether a ray from a point of `from` through a point of `through`, continued beyond it to
+// infinity, can pass through `obstacle` (daylight entering by an opening).
+bool rays_through_meet(const Box3& from, const Box3& through, const Box3& obstacle);
+
+// Whether a ray from a point of `from` along `direction` can pass through `obstacle` (a
+// parallel beam: the sun).
+bool rays_along_meet(const Box3& from, const Vec3& direction, const Box3& obstacle);
+
+}  // namespace imrad
