@@ -54,14 +54,24 @@ int reshoot(SolverState& state, int l) {
   return count_meshes(state, l);
 }
 
+bool has_portal(const SolverState& state, std::span<const int> surfaces) {
+  for (int s : surfaces)
+    if (state.receivers()[static_cast<std::size_t>(s)].portal) return true;
+  return false;
+}
+
 // A geometry change's correction for layer l (§3.3): with shaft re-shoots, a layer of direct
 // light only (luminaires, sky, sun, non-reflecting luminous surfaces) recomputes IM(l,R) only where the object
 // (`object`: boxes of its surfaces where it was and where it is) can cut R's view of l's
 // emitters, patch by patch, and on the `added` surfaces; otherwise, as the paper does, l
 // re-shoots whole. Returns the meshes recomputed (in part or whole).
 int reshoot_around(SolverState& state, int l, std::span<const Box3> object, std::span<const int> added,
-                   const ShootingOptions& options) {
+                   bool portals_change, const ShootingOptions& options) {
   if (!options.shaft_reshoots) return reshoot(state, l);
+  // An opening that comes or goes changes where daylight gets in at all (the culling of
+  // receivers that see no opening); a layer with sources not shot yet (a luminous surface
+  // added to it) shoots them whole.
+  if (portals_change || !state.layer(l).sources_shot) return reshoot(state, l);
   // Layers that reflect re-shoot whole: limited to the flagged receivers (from what they sent
   // at their latest shot) they came out 0.5% dark against scratch after remove and add in the
   // office (measured; the cause is not found), against 0.08% whole.
@@ -70,10 +80,8 @@ int reshoot_around(SolverState& state, int l, std::span<const Box3> object, std:
   std::vector<char> flagged = shafts.receivers();
   for (int s : added) flagged[static_cast<std::size_t>(s)] = 1;
   // Within a flagged receiver, only the patches in a shaft are recomputed.
-  const auto& receivers = state.receivers();
-  reshoot_receivers(state, l, flagged, [&](std::size_t i, const Polygon& patch) {
-    return !shafts.may_change(patch, receivers[i].normal);
-  });
+  reshoot_receivers(state, l, flagged,
+                    [&](std::size_t, const Polygon& patch) { return !shafts.may_change(patch); });
   int recomputed = 0;
   for (std::size_t i = 0; i < flagged.size(); ++i)
     recomputed += flagged[i] && state.mesh(l, state.receivers()[i].surface_id) ? 1 : 0;
@@ -252,15 +260,17 @@ ChangeStats apply_change(SolverState& state, const ChangeSpec& change, const Sho
     // L cast disappear (§3.3).
     const std::vector<int> lit_it = layers_lighting(state, l);
     const std::vector<Box3> object = surface_boxes(state, state.layer(l).surfaces);
+    const bool portals_change = has_portal(state, state.layer(l).surfaces);
     state.remove_layer(l);
     for (int e : lit_it)
-      if (state.layer(e).shots > 0) out.meshes_recomputed += reshoot_around(state, e, object, {}, options);
+      if (state.layer(e).shots > 0) out.meshes_recomputed += reshoot_around(state, e, object, {}, portals_change, options);
     refresh_all_residues(state);
   } else if (change.op == "add" || change.op == "move") {
     std::vector<int> skip;     // layers whose light is gone with their old surfaces (move)
     std::vector<int> lit_old;  // layers that lit the moved surfaces where they were
     std::vector<int> added;
     std::vector<Box3> object;  // where the surfaces were (move) and where they are
+    bool portals_change = false;
     if (change.op == "add") {
       if (change.added_surfaces.empty()) throw std::invalid_argument("add: no surfaces to add");
       added = state.add_surfaces(change.added_surfaces, change.added_layer_table, change.added_material_table);
@@ -287,11 +297,13 @@ ChangeStats apply_change(SolverState& state, const ChangeSpec& change, const Sho
       const std::vector<Material> material_table = scene.materials;
       lit_old = layers_lighting(state, l);
       object = surface_boxes(state, state.layer(l).surfaces);
+      portals_change = has_portal(state, state.layer(l).surfaces);
       state.remove_layer(l);
       added = state.add_surfaces(moved, layer_table, material_table);
       skip.push_back(l);
     }
     for (const Box3& b : surface_boxes(state, added)) object.push_back(b);
+    portals_change = portals_change || has_portal(state, added);
     // Paper §3.3: of the layers that have shot, those whose light reaches the new surfaces
     // (either side: they shadow what is behind) re-shoot, which lights them and casts their
     // shadows, as do the layers that lit the moved surfaces where they were. The others would
@@ -301,7 +313,7 @@ ChangeStats apply_change(SolverState& state, const ChangeSpec& change, const Sho
       const int ei = static_cast<int>(e);
       if (state.layer(ei).shots == 0 || std::find(skip.begin(), skip.end(), ei) != skip.end()) continue;
       if (layer_reaches(state, ei, added) || std::find(lit_old.begin(), lit_old.end(), ei) != lit_old.end())
-        out.meshes_recomputed += reshoot_around(state, ei, object, added, options);
+        out.meshes_recomputed += reshoot_around(state, ei, object, added, portals_change, options);
     }
     refresh_all_residues(state);
   } else {

@@ -23,13 +23,6 @@ Box3 grown(Box3 b, double margin_m) {
   return b;
 }
 
-// Whether any point of `b` lies in front of the plane through `origin` with unit `normal`.
-bool in_front(const Box3& b, const Vec3& origin, const Vec3& normal) {
-  for (int corner = 0; corner < 8; ++corner)
-    if ((b.corner(static_cast<Box3::CornerType>(corner)) - origin).dot(normal) > 0.0) return true;
-  return false;
-}
-
 }  // namespace
 
 std::vector<Box3> surface_boxes(const SolverState& state, std::span<const int> surfaces) {
@@ -56,18 +49,33 @@ ShadowShafts::ShadowShafts(const SolverState& state, int l, std::span<const Box3
   sun_ =
       layer.natural == NaturalLight::Part::sun && state.sky() != nullptr && state.sky()->has_sun();
   if (sun_) sun_direction_ = state.sky()->sun_direction();
-  // Rays to the solar disc's rim leave the beam's axis by its angular radius (with margin).
+  // Rays to the solar disc's rim leave the beam's axis by its angular radius (with margin),
+  // by at most that times the farthest a receiver and the object lie apart (the scene as it
+  // is now: added surfaces may lie beyond the scene the state was built from).
+  Box3 extent;
+  for (const ReceiverSurface& r : receivers)
+    if (r.active()) extent.extend(pieces_box(r.pieces));
+  for (const Box3& b : object_) extent.extend(b);
   const double rim_m =
-      state.scene_diameter_m() * std::tan((kSunAngularRadiusDeg + 0.05) * std::numbers::pi / 180.0);
+      extent.diagonal().norm() * std::tan((kSunAngularRadiusDeg + 0.05) * std::numbers::pi / 180.0);
   for (Box3& b : object_for_sun_) b = grown(b, rim_m);
+  // Shadow rays start at vertices moved inside their patch by the vertex inset, off the
+  // surface by the ray offset: up to both outside a patch's box (beyond an opening, a shift
+  // of the start grows with distance, so the receiver's box is grown, not the object's).
+  receiver_margin_m_ =
+      2.0 * (state.refinement(1.0).vertex_inset_m + state.visibility().ray_epsilon_m) +
+      1e-6 * state.scene_diameter_m();
 }
 
-bool ShadowShafts::may_change(const Box3& patch, const Vec3& on_plane, const Vec3& normal) const {
+bool ShadowShafts::may_change(const Box3& patch_box) const {
+  // Without openings the sky is summed over patches whose edge rays may leave slightly behind
+  // a tilted receiver's plane: every receiver may change.
+  if (sky_ && openings_.empty() && !object_.empty()) return true;
+  const Box3 patch = grown(patch_box, receiver_margin_m_);
   for (std::size_t k = 0; k < object_.size(); ++k) {
     const Box3& o = object_[k];
     for (const Box3& e : emitters_)
       if (segments_between_meet(e, patch, o)) return true;
-    if (sky_ && openings_.empty() && in_front(o, on_plane, normal)) return true;
     if (sky_)
       for (const Box3& p : openings_)
         if (rays_through_meet(patch, p, o)) return true;
@@ -76,8 +84,8 @@ bool ShadowShafts::may_change(const Box3& patch, const Vec3& on_plane, const Vec
   return false;
 }
 
-bool ShadowShafts::may_change(const Polygon& patch, const Vec3& normal) const {
-  return !patch.empty() && may_change(pieces_box({patch}), patch.front(), normal);
+bool ShadowShafts::may_change(const Polygon& patch) const {
+  return !patch.empty() && may_change(pieces_box({patch}));
 }
 
 std::vector<char> ShadowShafts::receivers() const {
@@ -86,7 +94,7 @@ std::vector<char> ShadowShafts::receivers() const {
   tbb::parallel_for(std::size_t{0}, receivers.size(), [&](std::size_t i) {
     const ReceiverSurface& r = receivers[i];
     if (!r.active() || r.pieces.empty()) return;
-    flagged[i] = may_change(pieces_box(r.pieces), r.pieces.front().front(), r.normal) ? 1 : 0;
+    flagged[i] = may_change(pieces_box(r.pieces)) ? 1 : 0;
   });
   return flagged;
 }

@@ -21,10 +21,9 @@ class ShadowShafts {
   // disappear (where they were and where they are).
   ShadowShafts(const SolverState& state, int l, std::span<const Box3> object);
 
-  // Whether the light of the layer on a patch (its box, on the plane through `on_plane` with
-  // unit `normal`, which it receives on) can change.
-  bool may_change(const Box3& patch, const Vec3& on_plane, const Vec3& normal) const;
-  bool may_change(const Polygon& patch, const Vec3& normal) const;
+  // Whether the light of the layer on a patch (its box, or its polygon's) can change.
+  bool may_change(const Box3& patch) const;
+  bool may_change(const Polygon& patch) const;
 
   // Per receiver (indexed like state.receivers()); inactive receivers are never flagged.
   std::vector<char> receivers() const;
@@ -36,6 +35,7 @@ class ShadowShafts {
   std::vector<Box3> openings_;  // daylight: rays through the openings, beyond them to the sky
   bool sky_ = false, sun_ = false;
   Vec3 sun_direction_ = Vec3::UnitZ();
+  double receiver_margin_m_ = 0.0;
 };
 
 }  // namespace imrad

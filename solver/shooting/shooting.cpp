@@ -277,7 +277,9 @@ double reshoot_receivers(SolverState& state, int l, const std::vector<char>& fla
   const auto& receivers = state.receivers();
   if (layer.reflects) throw std::logic_error("reshoot_receivers: a layer that reflects re-shoots whole");
   const Rebuild rebuild{l, unchanged};
-  std::vector<ReceiverOutcome> outcomes = build_meshes(state, sources, layer.last_threshold, {}, flagged, &rebuild);
+  // At the final threshold, as a whole re-shoot of a change is.
+  std::vector<ReceiverOutcome> outcomes =
+      build_meshes(state, sources, state.settings().relative_error, {}, flagged, &rebuild);
   const auto& weights = state.photopic_weights();
   for (std::size_t i = 0; i < receivers.size(); ++i) {
     if (!flagged[i]) continue;

@@ -77,7 +77,7 @@ double shoot_layer_delta(SolverState& state, int l, double threshold,
 
 // Dynamic changes of geometry (paper §3.3, narrowed to the receivers a shaft test flags):
 // IM(l,R) is recomputed where `flagged[R]` (indexed like receivers()), from what l sent at its
-// latest shot (SolverState::last_shot_emitter_set), at its latest threshold, so the meshes left
+// latest shot (SolverState::last_shot_emitter_set), at the final threshold, so the meshes left
 // alone and the recomputed ones are of one shot; res(l,R) is updated there. For layers of
 // direct light only (l must not reflect: throws std::logic_error). RM is untouched: l has not shot again. With `unchanged` (receiver
 // index, patch polygon: whether the change cannot alter the light there), the old IM(l,R) keeps
