@@ -273,7 +273,8 @@ double reshoot_receivers(SolverState& state, int l, const std::vector<char>& fla
                          const std::function<bool(std::size_t receiver, const Polygon&)>& unchanged) {
   const auto start = Clock::now();
   LayerRecord& layer = state.layer(l);
-  const EmitterSet sources = state.last_shot_emitter_set(l);
+  // A layer that does not reflect sends what it sent at its latest shot.
+  const EmitterSet sources = state.emitter_set(l, true);
   const auto& receivers = state.receivers();
   if (layer.reflects) throw std::logic_error("reshoot_receivers: a layer that reflects re-shoots whole");
   const Rebuild rebuild{l, unchanged};

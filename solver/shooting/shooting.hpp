@@ -76,12 +76,13 @@ double shoot_layer_delta(SolverState& state, int l, double threshold,
                          const EnergyConservation& conservation = {});
 
 // Dynamic changes of geometry (paper §3.3, narrowed to the receivers a shaft test flags):
-// IM(l,R) is recomputed where `flagged[R]` (indexed like receivers()), from what l sent at its
-// latest shot (SolverState::last_shot_emitter_set), at the final threshold, so the meshes left
-// alone and the recomputed ones are of one shot; res(l,R) is updated there. For layers of
-// direct light only (l must not reflect: throws std::logic_error). RM is untouched: l has not shot again. With `unchanged` (receiver
-// index, patch polygon: whether the change cannot alter the light there), the old IM(l,R) keeps
-// those patches (rebuild_interaction_mesh). Returns the wall time.
+// IM(l,R) is recomputed where `flagged[R]` (indexed like receivers()), at the final threshold;
+// res(l,R) is updated there. For layers of direct light only (l must not reflect: throws
+// std::logic_error), whose light does not depend on the meshes, so the meshes left alone and
+// the recomputed ones are of one shot. RM is untouched: l has not shot again. With
+// `unchanged` (receiver index, patch polygon: whether the change cannot alter the light
+// there), the old IM(l,R) keeps those patches (rebuild_interaction_mesh). Returns the wall
+// time.
 double reshoot_receivers(SolverState& state, int l, const std::vector<char>& flagged,
                          const std::function<bool(std::size_t receiver, const Polygon&)>& unchanged = {});
 

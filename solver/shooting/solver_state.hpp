@@ -71,10 +71,6 @@ class SolverState {
   // exitance ρ E + M from the current meshes. Built in parallel; `with_reflection` false gives
   // the luminous part only (direct light).
   EmitterSet emitter_set(int l, bool with_reflection) const;
-  // What layer `l` sent at its latest shot: its luminaires, natural light and surfaces of
-  // exitance ρ Σ RM(·,S) + M (RM(·,S) holds IM(·,S) as it was then). A receiver's IM(l,R)
-  // recomputed from it is of the same shot as the IM(l,·) left alone.
-  EmitterSet last_shot_emitter_set(int l) const;
   // What layer `l` sends more (or less) than at its latest shot: emitter trees of exitance
   // ρ Σ (IM − RM) on its surfaces, signed; no luminaires, no natural light (a delta shot).
   EmitterSet delta_emitter_set(int l, DeltaPart part = DeltaPart::whole) const;
@@ -153,7 +149,6 @@ class SolverState {
   static const std::unique_ptr<InteractionMesh>& at(const MeshGrid& g, int l, int s) {
     return g[static_cast<std::size_t>(l)][static_cast<std::size_t>(s)];
   }
-  EmitterSet emitter_set_from(int l, bool with_reflection, const MeshGrid& reflected) const;
   std::size_t idx(int l, int s) const {
     return static_cast<std::size_t>(l) * receivers_.size() + static_cast<std::size_t>(s);
   }
