@@ -13,8 +13,19 @@ if(IMRAD_SANITIZE)
   target_link_options(imrad_flags INTERFACE -fsanitize=address,undefined)
 endif()
 
+# Precompiled headers: Eigen and the standard headers most files include cost 4-7 s of parsing
+# per file (measured with g++ 12), about half of a clean build. Off: each file parses its own.
+option(IMRAD_PCH "Precompile the common headers of each target" ON)
+set(IMRAD_PCH_HEADERS <algorithm> <array> <cmath> <cstdint> <filesystem> <functional> <memory>
+                      <numbers> <optional> <span> <stdexcept> <string> <vector> <Eigen/Core>
+                      <Eigen/Geometry>)
+
 # Third-party headers are included as system headers so their warnings do not fail our build.
 function(imrad_target name)
   target_link_libraries(${name} PRIVATE imrad_flags)
   target_include_directories(${name} PUBLIC ${PROJECT_SOURCE_DIR})
+  if(IMRAD_PCH)
+    target_link_libraries(${name} PRIVATE Eigen3::Eigen)
+    target_precompile_headers(${name} PRIVATE ${IMRAD_PCH_HEADERS})
+  endif()
 endfunction()

@@ -7,6 +7,9 @@ function(imrad_test_suite name)
   add_executable(${name} ${ARG_SOURCES})
   imrad_target(${name})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main)
+  if(IMRAD_PCH)
+    target_precompile_headers(${name} PRIVATE <gtest/gtest.h>)
+  endif()
   target_compile_definitions(${name} PRIVATE IMRAD_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                              IMRAD_BINARY_DIR="${PROJECT_BINARY_DIR}")
   if(NOT ARG_LABEL)
@@ -18,9 +21,13 @@ endfunction()
 file(GLOB_RECURSE SOLVER_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/solver/*.cpp)
 imrad_test_suite(imrad_solver_tests SOURCES ${SOLVER_TESTS} LIBS imrad_solver)
 
-# Global-illumination physics against closed forms: seconds in Release, too slow under ASan.
-file(GLOB_RECURSE PHYSICS_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/solver_physics/*.cpp)
-imrad_test_suite(imrad_solver_physics_tests SOURCES ${PHYSICS_TESTS} LIBS imrad_solver LABEL physics)
+# Global-illumination physics against closed forms: seconds in Release, too slow under ASan
+# (where scripts/test leaves the suite out of the build, IMRAD_PHYSICS_TESTS=OFF).
+option(IMRAD_PHYSICS_TESTS "Build the physics suite (label physics)" ON)
+if(IMRAD_PHYSICS_TESTS)
+  file(GLOB_RECURSE PHYSICS_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/solver_physics/*.cpp)
+  imrad_test_suite(imrad_solver_physics_tests SOURCES ${PHYSICS_TESTS} LIBS imrad_solver LABEL physics)
+endif()
 
 file(GLOB_RECURSE IO_READ_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/io/read/*.cpp)
 imrad_test_suite(imrad_io_read_tests SOURCES ${IO_READ_TESTS} LIBS imrad_io_read imrad_solver)
