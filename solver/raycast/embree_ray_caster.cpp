@@ -16,7 +16,10 @@ namespace {
 class EmbreeRayCaster final : public RayCaster {
  public:
   explicit EmbreeRayCaster(const std::vector<Polygon>& blockers) {
-    device_ = rtcNewDevice("threads=1");  // queries run on our TBB threads; build is small
+    // Default settings: with "threads=N" Embree's TBB scheduler installs a process-wide
+    // tbb::global_control(max_allowed_parallelism, N), which made every parallel_for of the
+    // solver run on one thread (seen: one thread in the process, user time = wall time).
+    device_ = rtcNewDevice(nullptr);
     if (device_ == nullptr) throw std::runtime_error("Embree: cannot create a device");
     scene_ = rtcNewScene(device_);
     rtcSetSceneBuildQuality(scene_, RTC_BUILD_QUALITY_HIGH);
