@@ -122,7 +122,7 @@ void HrRun::build_source_links() {
       CullCounters cull;
       EmitterIlluminance source(sets[static_cast<std::size_t>(wave[i].set)], state_.bands(),
                                 normal(wave[i].node), {node.polygon}, -1, state_.rays(),
-                                state_.visibility(), state_.gather(), cull);
+                                state_.visibility(), state_.gather(), cull, state_.occluders());
       if (source.nothing_reaches()) return;
       const WeightedPoints samples = hr_source_sample_points(node, kSourceSampleSpacing_m);
       const std::vector<Vec3>& points = samples.points;

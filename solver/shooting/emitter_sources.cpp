@@ -22,9 +22,14 @@ EmitterIlluminance::EmitterIlluminance(const EmitterSet& set, int bands, const V
                                        const std::vector<Polygon>& receiver_pieces,
                                        int exclude_surface, const RayCaster& rays,
                                        const VisibilitySettings& visibility,
-                                       const GatherSettings& gather, CullCounters& cull)
+                                       const GatherSettings& gather, CullCounters& cull,
+                                       const OccluderCulling* occluders)
     : bands_(bands), normal_(normal), rays_(rays), visibility_(visibility), gather_(gather) {
   const double tol = visibility.ray_epsilon_m;
+  // Behind a wall: every segment between the two crosses one blocker (the room next door).
+  const auto occluded = [&](const std::vector<Polygon>& emitter) {
+    return occluders != nullptr && !receiver_pieces.empty() && occluders->separates_all(emitter, receiver_pieces);
+  };
   for (const LuminaireEmitter* l : set.luminaires) {
     if (!receiver_pieces.empty()) {
       // The luminaire behind the receiver's plane: the receiver faces away.
@@ -38,6 +43,10 @@ EmitterIlluminance::EmitterIlluminance(const EmitterSet& set, int bands, const V
         ++cull.culled_pairs;
         continue;
       }
+    }
+    if (occluded({Polygon{l->luminaire.position}})) {
+      ++cull.culled_pairs;
+      continue;
     }
     luminaires_.push_back(l);
   }
@@ -57,7 +66,7 @@ EmitterIlluminance::EmitterIlluminance(const EmitterSet& set, int bands, const V
     for (const PortalOpening& p : *natural_.portals) {
       const bool receiver_inside = !all_behind(receiver_pieces, p.polygon.front(), p.normal, tol);
       const bool portal_in_front = !all_behind({p.polygon}, receiver_pieces.front().front(), normal, tol);
-      sees_a_portal = sees_a_portal || (receiver_inside && portal_in_front);
+      sees_a_portal = sees_a_portal || (receiver_inside && portal_in_front && !occluded({p.polygon}));
     }
     if (!sees_a_portal) {
       natural_.part = NaturalLight::Part::none;
@@ -72,7 +81,7 @@ EmitterIlluminance::EmitterIlluminance(const EmitterSet& set, int bands, const V
           all_behind(receiver_pieces, tree->pieces.front().front(), tree->normal, tol);
       const bool emitter_behind_receiver =
           all_behind(tree->pieces, receiver_pieces.front().front(), normal, tol);
-      if (receiver_behind_emitter || emitter_behind_receiver) {
+      if (receiver_behind_emitter || emitter_behind_receiver || occluded(tree->pieces)) {
         ++cull.culled_pairs;
         continue;
       }

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "solver/geometry/occluder_culling.hpp"
 #include "solver/kernels/luminaire_kernel.hpp"
 #include "solver/kernels/sky_kernel.hpp"
 #include "solver/kernels/visible_form_factor.hpp"
@@ -62,12 +63,14 @@ struct GatherSettings {
 // Evaluates an EmitterSet at points sharing one normal (a receiver's, or a probe's).
 class EmitterIlluminance final : public PointIlluminance {
  public:
-  // Culls the set against the receiver's pieces (none: a probe, culled per point).
+  // Culls the set against the receiver's pieces (none: a probe, culled per point): by planes,
+  // and with `occluders` by a blocker that meets every segment between emitter and receiver.
   // `exclude_surface` drops a receiver's own surface.
   EmitterIlluminance(const EmitterSet& set, int bands, const Vec3& normal,
                      const std::vector<Polygon>& receiver_pieces, int exclude_surface,
                      const RayCaster& rays, const VisibilitySettings& visibility,
-                     const GatherSettings& gather, CullCounters& cull);
+                     const GatherSettings& gather, CullCounters& cull,
+                     const OccluderCulling* occluders = nullptr);
 
   int band_count() const override { return bands_; }
   void evaluate(std::span<const Vec3> points, std::span<double> out) override;

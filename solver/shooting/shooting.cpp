@@ -49,7 +49,7 @@ std::vector<ReceiverOutcome> build_meshes(SolverState& state, const EmitterSet& 
     ReceiverOutcome& out = outcomes[i];
     if (!r.active() || sources.empty() || (!only.empty() && !only[i])) return;
     EmitterIlluminance source(sources, state.bands(), r.normal, r.pieces, r.surface_id,
-                              state.rays(), state.visibility(), state.gather(), out.cull);
+                              state.rays(), state.visibility(), state.gather(), out.cull, state.occluders());
     if (source.nothing_reaches()) return;
     RefinementSettings refinement = shared_refinement;
     if (!absolute_floor_lux.empty()) refinement.absolute_floor_lux = absolute_floor_lux[i];
@@ -311,7 +311,7 @@ bool layer_reaches(const SolverState& state, int l, std::span<const int> surface
     const auto reaches = [&](const Vec3& normal, const std::vector<Polygon>& pieces) {
       CullCounters cull;
       EmitterIlluminance source(sources, state.bands(), normal, pieces, r.surface_id, state.rays(),
-                                state.visibility(), state.gather(), cull);
+                                state.visibility(), state.gather(), cull, state.occluders());
       if (source.nothing_reaches()) return false;
       LitRecorder recorder(source);
       MeshBuildCounters counters;

@@ -137,6 +137,7 @@ SolverState::SolverState(const Scene& scene, const SolverSettings& settings)
     receivers_.push_back(std::move(r));
   }
   rays_ = make_embree_ray_caster(blockers);
+  occluders_ = std::make_unique<OccluderCulling>(blockers, visibility_.ray_epsilon_m);
   stats_.memory_bytes.acceleration_structure = rays_->memory_bytes();
 
   for (const Luminaire& l : scene.luminaires) {
@@ -229,6 +230,7 @@ void SolverState::rebuild_ray_caster() {
     if (r.active())
       for (const Polygon& p : r.pieces) blockers.push_back(p);
   rays_ = make_embree_ray_caster(blockers);
+  occluders_ = std::make_unique<OccluderCulling>(blockers, visibility_.ray_epsilon_m);
   stats_.memory_bytes.acceleration_structure = rays_->memory_bytes();
 }
 

@@ -55,6 +55,8 @@ class SolverState {
   int bands() const { return static_cast<int>(weights_.size()); }
   const std::vector<double>& photopic_weights() const { return weights_; }
   const RayCaster& rays() const { return *rays_; }
+  // Whole-pair culling by the largest blockers (built with the ray caster, same polygons).
+  const OccluderCulling* occluders() const { return occluders_.get(); }
   const VisibilitySettings& visibility() const { return visibility_; }
   const GatherSettings& gather() const { return gather_; }
   double scene_diameter_m() const { return scene_diameter_m_; }
@@ -157,6 +159,7 @@ class SolverState {
   SolverSettings settings_;
   std::vector<double> weights_;
   std::unique_ptr<RayCaster> rays_;
+  std::unique_ptr<OccluderCulling> occluders_;
   VisibilitySettings visibility_;
   GatherSettings gather_;
   double scene_diameter_m_ = 1.0;
