@@ -19,10 +19,9 @@ OccluderCulling::OccluderCulling(const std::vector<Polygon>& blockers, double to
     const Polygon& p = blockers[order[k]];
     if (areas[order[k]] <= 0.0) break;
     Occluder o;
-    o.polygon = p;
-    o.normal = polygon_normal(p);
-    o.offset = o.normal.dot(polygon_centroid(p));
     const Vec3 centroid = polygon_centroid(p);
+    o.normal = polygon_normal(p);
+    o.offset = o.normal.dot(centroid);
     for (std::size_t i = 0; i < p.size(); ++i) {
       const Vec3& v0 = p[i];
       const Vec3& v1 = p[(i + 1) % p.size()];

@@ -24,11 +24,8 @@ class OccluderCulling {
   // Every piece of `a` against every piece of `b` (each pair may use its own occluder).
   bool separates_all(const std::vector<Polygon>& a, const std::vector<Polygon>& b) const;
 
-  std::size_t occluder_count() const { return occluders_.size(); }
-
  private:
   struct Occluder {
-    Polygon polygon;
     Vec3 normal;
     double offset = 0.0;             // normal · x = offset on the plane
     std::vector<Vec3> edge_normals;  // in the plane, pointing out of the polygon
