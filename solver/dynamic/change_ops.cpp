@@ -155,10 +155,20 @@ ChangeStats apply_change(SolverState& state, const ChangeSpec& change, const Sho
     if (scalable) {
       out.meshes_scaled = scale_layer_meshes(state, l, factors);
       layer.sent_flux_lm *= photometric_value(factors, state.photopic_weights());
-      refresh_residues(state, l, l);  // IM(L,·) scaled; ρ changed on L's receivers
+      if (std::all_of(factors.begin(), factors.end(), [&](double f) { return f == factors.front(); })) {
+        // res(E,R) = ρ_R ∫|IM − RM| for R in L scales with ρ_R (paper §3.1: the correction
+        // scales E's residue); res(L,·) is recomputed, IM(L,·) having scaled but not RM(L,·).
+        for (int s : layer.surfaces)
+          for (std::size_t e = 0; e < state.layer_count(); ++e)
+            state.set_residue(static_cast<int>(e), s, factors.front() * state.residue(static_cast<int>(e), s));
+        refresh_residues(state, l, -1);
+      } else {
+        refresh_residues(state, l, l);  // IM(L,·) scaled; ρ changed on L's receivers
+      }
+    } else if (layer.shots > 0) {
+      out.meshes_recomputed = reshoot(state, l);  // also res(·,R) for R in L, with the new ρ
     } else {
-      if (layer.shots > 0) out.meshes_recomputed = reshoot(state, l);
-      refresh_all_residues(state);
+      refresh_residues(state, -1, l);  // ρ changed on L's receivers
     }
   } else if (change.op == "scale_flux" || change.op == "lumens") {
     int l = -1;
@@ -174,8 +184,7 @@ ChangeStats apply_change(SolverState& state, const ChangeSpec& change, const Sho
       state.layer(l).source_flux_lm += (factor - 1.0) * flux;
       // One luminaire of several: its share of IM(L,·) is unknown, so the layer re-shoots.
       if (state.layer(l).luminaires.size() > 1 || !state.layer(l).surfaces.empty()) {
-        out.meshes_recomputed = reshoot(state, l);
-        refresh_all_residues(state);
+        out.meshes_recomputed = reshoot(state, l);  // res(L,·) with it
         factor = 1.0;
         l = -1;
       }
@@ -196,8 +205,7 @@ ChangeStats apply_change(SolverState& state, const ChangeSpec& change, const Sho
       layer.source_flux_lm *= factor;
       // A layer that also reflects: its reflected part does not scale; re-shoot it.
       if (layer.reflects || layer.natural != NaturalLight::Part::none) {
-        out.meshes_recomputed = reshoot(state, l);
-        refresh_all_residues(state);
+        out.meshes_recomputed = reshoot(state, l);  // res(L,·) and res(·,R) for R in L with it
         l = -1;
       }
     }
@@ -233,8 +241,7 @@ ChangeStats apply_change(SolverState& state, const ChangeSpec& change, const Sho
     } else {
       e.luminaire.frame = LuminaireFrame(Vec3(change.values.at(0), change.values.at(1), change.values.at(2)), e.spin_deg);
     }
-    out.meshes_recomputed = reshoot(state, l);
-    refresh_all_residues(state);
+    out.meshes_recomputed = reshoot(state, l);  // res(L,·) with it: nothing else changed
   } else if (change.op == "set_sun" || change.op == "set_sky") {
     if (!state.sky_spec()) throw std::invalid_argument(change.op + " needs a sky in the scene");
     SkySpec spec = change.op == "set_sky" ? *change.sky : *state.sky_spec();
@@ -250,9 +257,10 @@ ChangeStats apply_change(SolverState& state, const ChangeSpec& change, const Sho
         natural.push_back(static_cast<int>(l));
     for (int l : natural) {
       for (const ReceiverSurface& r : state.receivers()) state.set_mesh(l, r.surface_id, nullptr);
+      // A shot updates res(l,·); a layer the new sky no longer has keeps no meshes.
       if (state.layer(l).natural != NaturalLight::Part::none) out.meshes_recomputed += reshoot(state, l);
+      else refresh_residues(state, l, -1);
     }
-    refresh_all_residues(state);
   } else if (change.op == "remove") {
     const int l = scene.find_layer(change.layer);
     if (l < 0) throw std::invalid_argument("no layer '" + change.layer + "'");
@@ -321,6 +329,10 @@ ChangeStats apply_change(SolverState& state, const ChangeSpec& change, const Sho
   }
   out.correction_s = seconds_since(start);
 
+  if (!options.propagate_changes) {
+    out.iterations = state.stats().iterations - iterations_before;
+    return out;
+  }
   // Propagation: the shooting loop continues from the corrected state.
   const auto propagate_start = Clock::now();
   ShootingOptions propagate = options;

@@ -83,8 +83,12 @@ void wachspress_weights(const Polygon& polygon, const Vec3& normal, const Vec3& 
 
 void InteractionMesh::interpolate(std::size_t node, const Vec3& point,
                                   std::span<double> out_bands) const {
-  const Polygon polygon = node_polygon(node);
-  std::vector<double> weights(polygon.size());
+  // Scratch per thread: interpolation runs for every vertex of every union leaf and probe.
+  thread_local Polygon polygon;
+  thread_local std::vector<double> weights;
+  polygon.clear();
+  for (std::int32_t v : node_vertex_ids(node)) polygon.push_back(positions_[static_cast<std::size_t>(v)]);
+  weights.resize(polygon.size());
   wachspress_weights(polygon, normal_, point, weights);
   for (int b = 0; b < bands_; ++b) out_bands[static_cast<std::size_t>(b)] = 0.0;
   const auto ids = node_vertex_ids(node);

@@ -2,11 +2,95 @@
 
 #include <tbb/parallel_for.h>
 
+#include <array>
 #include <cmath>
 
 #include "solver/mesh/union_mesh.hpp"
 
 namespace imrad {
+
+namespace {
+
+// The union leaf's ρ|IM − RM| and ρ(IM − RM), vertex means times area (the rule of
+// for_each_union_leaf with flux-corrected values), from `values` = [mesh][vertex][band].
+void add_leaf(const Polygon& polygon, std::span<const double> values, const std::vector<double>& rho,
+              const std::vector<double>& weights, ResidualFlux& out) {
+  const std::size_t nv = polygon.size();
+  const std::size_t nb = weights.size();
+  double abs_sum = 0.0, signed_sum = 0.0;
+  for (std::size_t v = 0; v < nv; ++v)
+    for (std::size_t b = 0; b < nb; ++b) {
+      const double d = values[(0 * nv + v) * nb + b] - values[(1 * nv + v) * nb + b];
+      abs_sum += weights[b] * rho[b] * std::abs(d);
+      signed_sum += weights[b] * rho[b] * d;
+    }
+  const double area = polygon_area(polygon);
+  out.absolute_lm += area * abs_sum / static_cast<double>(nv);
+  out.signed_lm += area * signed_sum / static_cast<double>(nv);
+}
+
+ResidualFlux residual_flux_by_union(const InteractionMesh& im, const InteractionMesh& rm,
+                                    const ReceiverSurface& receiver, const std::vector<double>& weights) {
+  ResidualFlux out;
+  for_each_union_leaf(receiver.pieces, receiver.normal, {&im, &rm}, static_cast<int>(weights.size()),
+                      [&](const UnionLeaf& leaf) { add_leaf(leaf.polygon, leaf.values, receiver.reflectance, weights, out); },
+                      true);
+  return out;
+}
+
+// IM and RM walked together, without building their union: both trees split by one rule, so
+// a union node is a node of the tree(s) that reach it, and where a tree stops its leaf is
+// interpolated at the deeper tree's vertices (what for_each_union_leaf gives, 20× faster).
+struct PairWalk {
+  std::array<const InteractionMesh*, 2> meshes;
+  const std::vector<double>& rho;
+  const std::vector<double>& weights;
+  ResidualFlux out;
+  Polygon polygon;
+  std::vector<double> values, band_values;
+
+  void visit(std::array<std::size_t, 2> node, std::array<bool, 2> exact) {
+    std::array<bool, 2> split{};
+    for (int k = 0; k < 2; ++k) split[k] = exact[k] && meshes[k]->node(node[k]).first_child >= 0;
+    if (split[0] || split[1]) {
+      for (std::size_t side = 0; side < 2; ++side) {
+        std::array<std::size_t, 2> child = node;
+        std::array<bool, 2> child_exact = exact;
+        for (int k = 0; k < 2; ++k) {
+          if (split[k]) child[k] = static_cast<std::size_t>(meshes[k]->node(node[k]).first_child) + side;
+          else child_exact[k] = false;
+        }
+        visit(child, child_exact);
+      }
+      return;
+    }
+    // A union leaf: its polygon is the node of a tree that reaches it.
+    const int owner = exact[0] ? 0 : 1;
+    const auto ids = meshes[owner]->node_vertex_ids(node[owner]);
+    polygon.clear();
+    for (std::int32_t id : ids) polygon.push_back(meshes[owner]->vertex_position(id));
+    const std::size_t nv = polygon.size(), nb = weights.size();
+    values.assign(2 * nv * nb, 0.0);
+    band_values.resize(nb);
+    for (int k = 0; k < 2; ++k) {
+      const InteractionMesh& m = *meshes[k];
+      const double factor = static_cast<double>(m.node(node[k]).flux_correction);
+      const auto own = m.node_vertex_ids(node[k]);
+      for (std::size_t v = 0; v < nv; ++v) {
+        if (exact[k] && own.size() == nv) {
+          const auto stored = m.vertex_values(own[v]);
+          for (std::size_t b = 0; b < nb; ++b) band_values[b] = static_cast<double>(stored[b]);
+        } else {
+          m.interpolate(node[k], polygon[v], band_values);
+        }
+        for (std::size_t b = 0; b < nb; ++b) values[(static_cast<std::size_t>(k) * nv + v) * nb + b] = factor * band_values[b];
+      }
+    }
+    add_leaf(polygon, values, rho, weights, out);
+  }
+};
+
+}  // namespace
 
 double weighted_flux_lm(const InteractionMesh& mesh, const std::vector<double>& band_factors,
                         const std::vector<double>& weights) {
@@ -28,29 +112,13 @@ ResidualFlux residual_flux(const InteractionMesh* im, const InteractionMesh* rm,
     out.signed_lm = im ? lm : -lm;
     return out;
   }
-  // On the union of the two trees: the mean over each leaf's vertices of ρ|IM − RM|.
-  const auto nb = weights.size();
-  for_each_union_leaf(receiver.pieces, receiver.normal, {im, rm}, static_cast<int>(nb),
-                      [&](const UnionLeaf& leaf) {
-                        const std::size_t nv = leaf.polygon.size();
-                        double abs_sum = 0.0, signed_sum = 0.0;
-                        for (std::size_t v = 0; v < nv; ++v) {
-                          double a = 0.0, s = 0.0;
-                          for (std::size_t b = 0; b < nb; ++b) {
-                            const double d = leaf.values[(0 * nv + v) * nb + b] -
-                                             leaf.values[(1 * nv + v) * nb + b];
-                            a += weights[b] * receiver.reflectance[b] * std::abs(d);
-                            s += weights[b] * receiver.reflectance[b] * d;
-                          }
-                          abs_sum += a;
-                          signed_sum += s;
-                        }
-                        const double area = polygon_area(leaf.polygon);
-                        out.absolute_lm += area * abs_sum / static_cast<double>(nv);
-                        out.signed_lm += area * signed_sum / static_cast<double>(nv);
-                      },
-                      true);
-  return out;
+  if (im->root_count() != rm->root_count()) {
+    // Not two meshes of one surface (never in a solve): the general union of the trees.
+    return residual_flux_by_union(*im, *rm, receiver, weights);
+  }
+  PairWalk walk{{im, rm}, receiver.reflectance, weights, {}, {}, {}, {}};
+  for (std::size_t root = 0; root < im->root_count(); ++root) walk.visit({root, root}, {true, true});
+  return walk.out;
 }
 
 namespace {

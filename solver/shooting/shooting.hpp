@@ -40,6 +40,9 @@ struct ShootingOptions {
   // Stop below this residue ratio when it is lower than the settings' convergence (0: the
   // settings'): a change's propagation leaves the state as converged as it found it.
   double target_ratio = 0.0;
+  // apply_change propagates its correction (off: the corrected state only, for a viewer that
+  // shows the correction first, and for tests of the correction itself).
+  bool propagate_changes = true;
 };
 
 // Reflected shots are rescaled so that what the receivers got equals what the layer sent

@@ -8,6 +8,7 @@
 #include "solver/dynamic/change_ops.hpp"
 #include "solver/photometry/intensity_distribution.hpp"
 #include "solver/results_builder.hpp"
+#include "solver/shooting/residues.hpp"
 #include "tests/solver/test_scenes.hpp"
 
 namespace imrad {
@@ -364,6 +365,49 @@ TEST(DynamicChanges, DeltaPropagationShootsOnlyTheChangeAndMatchesAWholeReshoot)
   }
   EXPECT_LT(rms_relative(got[1], got[0]), 0.01);
   EXPECT_LT(static_cast<double>(evaluations[1]), 0.5 * static_cast<double>(evaluations[0]));
+}
+
+TEST(DynamicChanges, EachCorrectionLeavesEveryResidueAsARecomputationGivesIt) {
+  // Corrections update only the residues a change touches (and scale those that scale with ρ):
+  // every res(E,R) must equal its recomputation from IM and RM afterwards, or propagation
+  // would pick layers and stop on stale values. 1e-9: the same sums, only ρ applied before
+  // or after (rounding).
+  const Scene before = office();
+  SolverState state(before, before.solver);
+  solve(state, ShootingOptions{});
+  ShootingOptions no_propagation;
+  no_propagation.propagate_changes = false;
+  std::vector<ChangeSpec> changes(5);
+  changes[0] = box_reflectance_change();
+  changes[1].op = "scale_flux";
+  changes[1].layer = "lamp";
+  changes[1].values = {0.4};
+  changes[2].op = "set_photometry";
+  changes[2].luminaire = "lamp2";
+  changes[2].photometry = lambertian_photometry(200.0);
+  changes[3].op = "set_reflectance";
+  changes[3].layer = "table";
+  changes[3].values = {0.2};
+  changes[4].op = "scale_flux";
+  changes[4].luminaire = "lamp2";
+  changes[4].values = {1.5};
+  for (const ChangeSpec& c : changes) {
+    const ChangeStats cs = apply_change(state, c, no_propagation);
+    EXPECT_EQ(cs.iterations, 0) << c.op;
+    std::vector<double> kept;
+    for (std::size_t l = 0; l < state.layer_count(); ++l)
+      for (const ReceiverSurface& r : state.receivers()) kept.push_back(state.residue(static_cast<int>(l), r.surface_id));
+    refresh_all_residues(state);
+    std::size_t k = 0;
+    int nonzero = 0;
+    for (std::size_t l = 0; l < state.layer_count(); ++l)
+      for (const ReceiverSurface& r : state.receivers()) {
+        const double expected = state.residue(static_cast<int>(l), r.surface_id);
+        nonzero += expected > 0.0 ? 1 : 0;
+        EXPECT_NEAR(kept[k++], expected, 1e-9 * (1.0 + expected)) << c.op << " layer " << l << " surface " << r.surface_id;
+      }
+    EXPECT_GT(nonzero, 0) << c.op;
+  }
 }
 
 }  // namespace
