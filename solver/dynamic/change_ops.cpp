@@ -214,20 +214,43 @@ ChangeStats apply_change(SolverState& state, const ChangeSpec& change, const Sho
       state.layer(l).sent_flux_lm *= factor;
       refresh_residues(state, l, -1);  // only IM(L,·) changed
     }
-  } else if (change.op == "set_spectrum" || change.op == "set_photometry" || change.op == "aim") {
+  } else if (change.op == "set_spectrum") {
+    std::size_t k = 0;
+    const int l = luminaire_layer(state, change.luminaire, k);
+    LayerRecord& layer = state.layer(l);
+    LuminaireEmitter& e = layer.luminaires[k];
+    // Spectra are normalised to the luminaire's lumens (Σ w_b s_b = 1): its light scales per
+    // band by s_new / s_old, photometrically unchanged.
+    std::vector<double> factors(static_cast<std::size_t>(nb), 1.0);
+    bool scalable = true;
+    if (nb == 1) {
+      bool grey = true;
+      for (double v : change.values) grey = grey && std::abs(v - change.values.front()) < 1e-12;
+      if (!grey)
+        throw std::invalid_argument("set_spectrum to a coloured spectrum in a scene solved grey (one band): solve the changed scene from scratch");
+    } else {
+      if (change.values.size() != static_cast<std::size_t>(nb))
+        throw std::invalid_argument("set_spectrum: " + std::to_string(nb) + " band values expected");
+      for (std::size_t b = 0; b < factors.size(); ++b) {
+        if (e.band_factors.at(b) > 0.0) factors[b] = change.values[b] / e.band_factors[b];
+        else scalable = scalable && change.values[b] == 0.0;  // a band it had no light in
+      }
+      e.band_factors = change.values;
+    }
+    // The correction scales IM(L,·) (paper §3.1) when the luminaire is all L sends; with other
+    // luminaires or surfaces in L its share is unknown and L re-shoots.
+    scalable = scalable && layer.luminaires.size() == 1 && layer.surfaces.empty();
+    if (scalable) {
+      out.meshes_scaled = scale_layer_meshes(state, l, factors);
+      refresh_residues(state, l, -1);  // only IM(L,·) changed
+    } else if (layer.shots > 0) {
+      out.meshes_recomputed = reshoot(state, l);
+    }
+  } else if (change.op == "set_photometry" || change.op == "aim") {
     std::size_t k = 0;
     const int l = luminaire_layer(state, change.luminaire, k);
     LuminaireEmitter& e = state.layer(l).luminaires[k];
-    if (change.op == "set_spectrum") {
-      if (nb == 1) {
-        bool grey = true;
-        for (double v : change.values) grey = grey && std::abs(v - change.values.front()) < 1e-12;
-        if (!grey)
-          throw std::invalid_argument("set_spectrum to a coloured spectrum in a scene solved grey (one band): solve the changed scene from scratch");
-      } else {
-        e.band_factors = change.values;
-      }
-    } else if (change.op == "set_photometry") {
+    if (change.op == "set_photometry") {
       const double flux = e.luminaire.distribution.total_flux_lm();
       IntensityDistribution d(*change.photometry);
       const double new_flux = d.total_flux_lm();

@@ -208,22 +208,38 @@ class Builder {
     return max_lux;
   }
 
+  // Whether every band at the node's vertices has the sign of the photometric field.
+  bool bands_share_sign(std::int32_t node, bool positive) const {
+    for (std::int32_t v : mesh_.node_vertex_ids(static_cast<std::size_t>(node)))
+      for (float value : mesh_.vertex_values(v))
+        if (positive ? value < 0.0f : value > 0.0f) return false;
+    return true;
+  }
+
   // The linearity test of §2.2: |E_C − E_I| ≤ ε · E_C at every sample (|E_C|, and the
   // absolute floor, for a signed change). On success the samples also give the leaf's flux
   // correction (Σ E_C / Σ E_I).
   bool is_linear(std::int32_t node, const std::vector<Sample>& samples, double floor_lux) {
     std::vector<double> interpolated(static_cast<std::size_t>(bands_));
     double sum_computed = 0.0, sum_interpolated = 0.0;
+    bool own_scale = true;  // every sample was tested against its own value, not a floor
     for (const Sample& s : samples) {
       mesh_.interpolate(static_cast<std::size_t>(node), s.position, interpolated);
       const double ei = photometric(interpolated);
-      const double scale = std::max({std::abs(s.lux), floor_lux, settings_.absolute_floor_lux});
+      const double floor = std::max(floor_lux, settings_.absolute_floor_lux);
+      const double scale = std::max(std::abs(s.lux), floor);
       if (std::abs(s.lux - ei) > settings_.relative_error * scale) return false;
+      own_scale = own_scale && std::abs(s.lux) >= floor;
       sum_computed += s.lux;
       sum_interpolated += ei;
     }
-    // A change's mesh may be negative throughout: the ratio holds for either sign.
-    if (sum_interpolated != 0.0 && sum_computed / sum_interpolated > 0.0)
+    // The ratio corrects the curvature of a field of one sign (a change's mesh may be negative
+    // throughout), measured against its own values. Where a floor loosened the test (a delta
+    // shot's ΔIM, small against IM; a dark corner) or the bands differ in sign (a spectrum
+    // change at the same lumens) it is noise within the clamp; on delta shots it left a
+    // spectrum change 2–3% off scratch in each band.
+    if (own_scale && sum_interpolated != 0.0 && sum_computed / sum_interpolated > 0.0 &&
+        bands_share_sign(node, sum_computed > 0.0))
       mesh_.set_flux_correction(node, std::clamp(sum_computed / sum_interpolated, 0.5, 2.0));
     return true;
   }

@@ -113,22 +113,26 @@ class Summer {
       fill(child[side], child_node[side], child_exact[side]);
   }
 
-  // A leaf's flux correction: each mesh's, weighted by its share of the leaf's vertex mean.
+  // A leaf's flux correction, so that its flux is the sum of the two meshes' over it: each
+  // mesh's correction times its own reconstruction on its covering node, over the mean of
+  // the values the leaf stores (which, at a corner inside a coarser patch, are that mesh's
+  // computed value there, not its reconstruction).
   void set_flux_correction(std::int32_t index, const std::array<std::size_t, 2>& node) {
     const Polygon polygon = out_.node_polygon(static_cast<std::size_t>(index));
     std::vector<double> one(bands_);
-    double corrected = 0.0, plain = 0.0;
+    double corrected = 0.0, stored = 0.0;
     for (std::size_t k = 0; k < 2; ++k) {
       double mean = 0.0;
       for (const Vec3& p : polygon) {
-        value_at(k, node[k], p, one);
+        meshes_[k]->interpolate(node[k], p, one);
         for (double v : one) mean += v;
       }
       corrected += static_cast<double>(meshes_[k]->node(node[k]).flux_correction) * mean;
-      plain += mean;
     }
-    if (plain > 0.0 && corrected > 0.0)
-      out_.set_flux_correction(index, std::clamp(corrected / plain, 0.5, 2.0));
+    for (std::int32_t v : out_.node_vertex_ids(static_cast<std::size_t>(index)))
+      for (float value : out_.vertex_values(v)) stored += static_cast<double>(value);
+    if (stored > 0.0 && corrected > 0.0)
+      out_.set_flux_correction(index, std::clamp(corrected / stored, 0.5, 2.0));
   }
 
   std::array<const InteractionMesh*, 2> meshes_;

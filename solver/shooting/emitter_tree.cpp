@@ -49,16 +49,18 @@ EmitterSurfaceTree build_tree(int surface_id, const Vec3& normal, const std::vec
         for (std::size_t k = 0; k < tree.mesh_count && !u.values.empty(); ++k)
           for (std::size_t b = 0; b < nb; ++b)
             e_bands[b] += (k < positive ? 1.0 : -1.0) * u.values[(k * nv + v) * nb + b];
-        double vertex_lux = 0.0;
+        // |M| band by band: a change of spectrum at the same lumens is photometrically
+        // near zero while each band changes.
+        double vertex_abs_lux = 0.0;
         for (std::size_t b = 0; b < nb; ++b) {
           double m = reflectance[b] * e_bands[b] + emitted_exitance[b];
           if (part == DeltaPart::positive) m = std::max(m, 0.0);
           if (part == DeltaPart::negative) m = std::min(m, 0.0);
           e.vertex_exitance_bands[v * nb + b] = m;
           e.exitance_bands[b] += m / static_cast<double>(nv);
-          vertex_lux += weights[b] * m;
+          vertex_abs_lux += weights[b] * std::abs(m);
         }
-        e.abs_exitance_lm_m2 += std::abs(vertex_lux) / static_cast<double>(nv);
+        e.abs_exitance_lm_m2 += vertex_abs_lux / static_cast<double>(nv);
       }
     } else {
       const auto& a = out.nodes[static_cast<std::size_t>(u.first_child)];

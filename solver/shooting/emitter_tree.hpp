@@ -17,7 +17,7 @@ struct EmitterTreeNode {
   double area_m2 = 0.0;
   std::vector<double> exitance_bands;  // mean over the node, lm/m² per band
   double exitance_lm_m2 = 0.0;         // photometric
-  double abs_exitance_lm_m2 = 0.0;     // mean of |M| (photometric): zero when nothing is sent
+  double abs_exitance_lm_m2 = 0.0;     // mean of Σ_b w_b |M_b|: zero when nothing is sent
   std::int32_t first_child = -1;
   // Leaves: the exitance at each vertex (vertex × bands), for near-field gathers that follow
   // its linear variation.
@@ -33,7 +33,7 @@ struct EmitterSurfaceTree {
   bool luminous = false;              // emits by itself: visibility always by subdivision
   bool signed_exitance = false;       // a change of exitance (delta shot): M may be negative
   double flux_lm = 0.0;               // photometric ∫ M dA
-  double abs_flux_lm = 0.0;           // photometric ∫ |M| dA
+  double abs_flux_lm = 0.0;           // ∫ Σ_b w_b |M_b| dA
   std::vector<double> flux_bands;
 };
 

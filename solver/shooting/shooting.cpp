@@ -252,7 +252,11 @@ double shoot_layer_delta(SolverState& state, int l, double threshold, const Ener
     double part_lm = 0.0;
     for (const auto& t : part.surfaces) part_lm += t->flux_lm;
     std::vector<ReceiverOutcome> outcomes = build_meshes(state, part, threshold, floors);
-    if (conservation.enabled && part_lm != 0.0) conserve_energy(state, part, part_lm, conservation, outcomes);
+    if (conservation.enabled && part_lm != 0.0) {
+      EnergyConservation delta_conservation = conservation;
+      delta_conservation.max_correction = conservation.max_delta_correction;
+      conserve_energy(state, part, part_lm, delta_conservation, outcomes);
+    }
     tbb::parallel_for(std::size_t{0}, receivers.size(), [&](std::size_t i) {
       if (!outcomes[i].mesh) return;
       const InteractionMesh* base = sums[i] ? sums[i].get() : state.mesh(l, receivers[i].surface_id);

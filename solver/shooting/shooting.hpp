@@ -54,6 +54,12 @@ struct EnergyConservation {
   bool enabled = true;
   int rays_per_leaf = 16;
   double max_correction = 0.05;  // larger corrections are not applied (and counted)
+  // A delta shot's ΔIM is refined to the accuracy a whole shot gives IM (relative to IM, not
+  // to ΔIM), so a coarse ΔIM of a peaked change can miss its flux by far more: measured 3–9%,
+  // 45% and 71% on the shots of a spectrum change in a box at ρ 0.7; refused at 5% or 25%,
+  // each miss stayed in the solution (the walls' light 4–6% off in a band). Its total is
+  // known (what was sent, minus what escaped), so any factor of its sign is applied.
+  double max_delta_correction = 1.0;
 };
 
 // The threshold of the multi-gridding schedule for a residue ratio (before the monotone and

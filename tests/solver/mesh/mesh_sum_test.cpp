@@ -67,8 +67,10 @@ TEST(MeshSum, IsTheUnionOfBothTreesAndTheSumOfBothFields) {
       worst = std::max(worst, std::abs(value(s, p) - expected) / expected);
     }
   EXPECT_LT(worst, 0.01);
-  // Flux adds (flux corrections are carried by their share): 1e-3 for the same reason.
-  EXPECT_NEAR(flux(s), flux(a) + flux(b), 1e-3 * (flux(a) + flux(b)));
+  // Flux adds: each leaf's correction makes its flux the two meshes' flux over it, whatever
+  // values its corners store. 1e-7: values are stored as floats (corrections blended by the
+  // corner values instead missed by 2e-6 here).
+  EXPECT_NEAR(flux(s), flux(a) + flux(b), 1e-7 * (flux(a) + flux(b)));
 }
 
 TEST(MeshSum, ASignedChangeRefinedToAnAbsoluteFloorCorrectsTheMesh) {
