@@ -234,11 +234,12 @@ class Builder {
       sum_interpolated += ei;
     }
     // The ratio corrects the curvature of a field of one sign (a change's mesh may be negative
-    // throughout), measured against its own values. Where a floor loosened the test (a delta
-    // shot's ΔIM, small against IM; a dark corner) or the bands differ in sign (a spectrum
-    // change at the same lumens) it is noise within the clamp; on delta shots it left a
-    // spectrum change 2–3% off scratch in each band.
-    if (own_scale && sum_interpolated != 0.0 && sum_computed / sum_interpolated > 0.0 &&
+    // throughout). In several bands it is photometric, so it is taken only where every band
+    // has the sum's sign and every sample was tested against its own value: where a floor
+    // loosened the test (a delta shot's ΔIM, small against IM) a spectrum change stayed 2–3%
+    // off scratch in each band. In one band it is kept there too: without it the
+    // daylit office's changes came out 0.10–0.27% RMS from scratch, not 0.05–0.18% (measured).
+    if ((own_scale || bands_ == 1) && sum_interpolated != 0.0 && sum_computed / sum_interpolated > 0.0 &&
         bands_share_sign(node, sum_computed > 0.0))
       mesh_.set_flux_correction(node, std::clamp(sum_computed / sum_interpolated, 0.5, 2.0));
     return true;
