@@ -8,12 +8,16 @@
 
 #include "solver/mesh/mesh_builder.hpp"
 #include "tests/solver/mesh/function_source.hpp"
+#include "tests/solver/mesh/test_fields.hpp"
 #include "tests/solver/test_scenes.hpp"
 
 namespace imrad {
 namespace {
 
+using testing::bump;
 using testing::FunctionSource;
+using testing::flux;
+using testing::step;
 
 const std::vector<Polygon> kFloor = {testing::rect_z(0, 0, 2, 1, 0, true)};
 
@@ -31,20 +35,6 @@ double value(const InteractionMesh& m, const Vec3& p) {
   return v;
 }
 
-double flux(const InteractionMesh& m) {
-  double f = 0.0;
-  m.integrate(std::span<double>(&f, 1));
-  return f;
-}
-
-// Light refined at different places: a bump near x = 0.3 and a soft step near x = 1.6.
-double bump(const Vec3& p) {
-  return 200.0 +
-         400.0 * std::exp(-20.0 * ((p.x() - 0.3) * (p.x() - 0.3) + (p.y() - 0.5) * (p.y() - 0.5)));
-}
-double step(const Vec3& p) {
-  return 50.0 + 100.0 / (1.0 + std::exp(-30.0 * (p.x() - 1.6)));
-}
 
 TEST(MeshSum, IsTheUnionOfBothTreesAndTheSumOfBothFields) {
   const InteractionMesh a = build(bump);

@@ -8,12 +8,16 @@
 #include "solver/mesh/mesh_builder.hpp"
 #include "solver/mesh/union_mesh.hpp"
 #include "tests/solver/mesh/function_source.hpp"
+#include "tests/solver/mesh/test_fields.hpp"
 #include "tests/solver/test_scenes.hpp"
 
 namespace imrad {
 namespace {
 
+using testing::bump;
 using testing::FunctionSource;
+using testing::flux;
+using testing::step;
 
 ReceiverSurface floor_receiver(double rho) {
   ReceiverSurface r;
@@ -30,20 +34,6 @@ InteractionMesh build(const ReceiverSurface& r, const std::function<double(const
   return build_interaction_mesh(r.pieces, r.normal, source, RefinementSettings{}, counters);
 }
 
-double flux(const InteractionMesh& m) {
-  double f = 0.0;
-  m.integrate(std::span<double>(&f, 1));
-  return f;
-}
-
-// Refined at different places: a bump near x = 0.3 and a soft step near x = 1.6.
-double bump(const Vec3& p) {
-  return 200.0 +
-         400.0 * std::exp(-20.0 * ((p.x() - 0.3) * (p.x() - 0.3) + (p.y() - 0.5) * (p.y() - 0.5)));
-}
-double step(const Vec3& p) {
-  return 50.0 + 100.0 / (1.0 + std::exp(-30.0 * (p.x() - 1.6)));
-}
 // Crosses `bump` (above it beyond x ≈ 1.2): |IM − RM| is not IM − RM.
 double ramp(const Vec3& p) {
   return 80.0 + 160.0 * p.x();
