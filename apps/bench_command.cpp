@@ -203,6 +203,7 @@ int run_bench(const BenchArgs& args) {
       const auto start = std::chrono::steady_clock::now();
       {
         SolverState state(scene, settings);
+        state.set_keep_sky_views(false);  // nothing changes after a bench solve
         ShootingOptions options;
         solve_with_method(state, options);
         // The time runs to the values compared: HR's display values at the result's vertices

@@ -16,7 +16,7 @@ double mib(std::uint64_t bytes) { return static_cast<double>(bytes) / (1024.0 * 
 
 std::uint64_t structure_bytes(const Stats& s) {
   const MemoryBytes& m = s.memory_bytes;
-  return m.patches + m.samples + m.meshes + m.links + m.acceleration_structure;
+  return m.total();
 }
 
 // The methods in the order they first appear.

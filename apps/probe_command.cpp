@@ -28,6 +28,7 @@ int run_probe(const ProbeArgs& args) {
   const auto threads = limit_threads(settings.threads);
 
   SolverState state(scene, settings);
+  state.set_keep_sky_views(args.after_changes);
   ShootingOptions options;
   options.progress = printer.callback();
   options.delta_propagation = options.shaft_reshoots = !args.full_propagation;

@@ -72,6 +72,8 @@ int run_solve(const SolveArgs& args) {
 
   const auto build_start = std::chrono::steady_clock::now();
   SolverState state(scene, settings);
+  // Sky views are kept for changes to come: this file's, or a saved state's.
+  state.set_keep_sky_views(!args.save_state.empty() || (!args.no_changes && !scene.changes.empty()));
   state.stats().wall_s["build"] =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - build_start).count();
 

@@ -22,6 +22,8 @@ struct MemoryBytes {
   std::uint64_t meshes = 0;
   std::uint64_t links = 0;
   std::uint64_t acceleration_structure = 0;
+  std::uint64_t sky_views = 0;  // kept for changes of sky and sun (sky_view_cache.hpp)
+  std::uint64_t total() const { return patches + samples + meshes + links + acceleration_structure + sky_views; }
 };
 
 struct ChangeStats {

@@ -53,7 +53,8 @@ std::string stats_to_json(const Stats& stats) {
       {"meshes", m.meshes},
       {"links", m.links},
       {"acceleration_structure", m.acceleration_structure},
-      {"total", m.patches + m.samples + m.meshes + m.links + m.acceleration_structure}};
+      {"sky_views", m.sky_views},
+      {"total", m.total()}};
   j["peak_rss_bytes"] = stats.peak_rss_bytes;
   j["skipped"] = {{"culled_pairs", stats.skipped.culled_pairs},
                   {"unoccluded_pairs", stats.skipped.unoccluded_pairs},

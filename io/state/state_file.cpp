@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <array>
 #include <cstring>
 #include <fstream>
@@ -108,6 +109,63 @@ void read_added_surfaces(StateReader& in, SolverState& state) {
   }
 }
 
+// The kept sky views (sky_view_cache.hpp): present or not, then per surface its points' views.
+void write_sky_views(StateWriter& w, const SolverState& state) {
+  const SkyViewCache* views = state.sky_views();
+  w.boolean(views != nullptr);
+  if (views == nullptr) return;
+  const std::vector<int> surfaces = views->surfaces();
+  w.u64(surfaces.size());
+  for (int s : surfaces) {
+    // In a fixed order (the map's is not), so that a state saved again gives the same bytes.
+    std::vector<const SkyViewCache::Views::value_type*> v;
+    for (const auto& entry : *views->views(s)) v.push_back(&entry);
+    const auto coordinates = [](const SkyViewCache::Key& k) {
+      return std::array<double, 6>{k.point.x(), k.point.y(), k.point.z(), k.normal.x(), k.normal.y(), k.normal.z()};
+    };
+    std::sort(v.begin(), v.end(), [&](const auto* a, const auto* b) { return coordinates(a->first) < coordinates(b->first); });
+    w.i32(s);
+    w.u64(v.size());
+    for (const auto* entry : v) {
+      const SkyViewCache::Key& key = entry->first;
+      const std::vector<SkyViewPiece>& pieces = entry->second;
+      for (int k = 0; k < 3; ++k) w.f64(key.point[k]);
+      for (int k = 0; k < 3; ++k) w.f64(key.normal[k]);
+      w.u64(pieces.size());
+      for (const SkyViewPiece& piece : pieces) {
+        w.u32(piece.direction);
+        w.f32(piece.weight_sr);
+      }
+    }
+  }
+}
+
+void read_sky_views(StateReader& in, SolverState& state) {
+  const bool kept = in.boolean();
+  state.set_keep_sky_views(kept);
+  if (!kept) return;
+  SkyViewCache& views = *state.sky_views();
+  const std::size_t surfaces = in.count(12);
+  for (std::size_t i = 0; i < surfaces; ++i) {
+    const int s = in.i32();
+    if (s < 0 || static_cast<std::size_t>(s) >= state.receivers().size())
+      in.corrupt(fmt::format("sky views of surface {}, the state has {}", s, state.receivers().size()));
+    SkyViewCache::Shard& shard = views.shard(s);
+    const std::size_t n = in.count(56);
+    for (std::size_t j = 0; j < n; ++j) {
+      SkyViewCache::Key key;
+      for (int k = 0; k < 3; ++k) key.point[k] = in.f64();
+      for (int k = 0; k < 3; ++k) key.normal[k] = in.f64();
+      std::vector<SkyViewPiece> pieces(in.count(8));
+      for (SkyViewPiece& piece : pieces) {
+        piece.direction = in.u32();
+        piece.weight_sr = in.f32();
+      }
+      shard.views.emplace(key, std::move(pieces));
+    }
+  }
+}
+
 void write_payload(StateWriter& w, const SolverState& state, const ShootingOptions& options,
                    const std::vector<std::string>& changes) {
   const Scene& scene = state.scene();
@@ -159,6 +217,9 @@ void write_payload(StateWriter& w, const SolverState& state, const ShootingOptio
       if (im) state_io::write_mesh(w, *im);
       if (rm && !copy) state_io::write_mesh(w, *rm);
     }
+
+  w.u32(tag("SKYV"));
+  write_sky_views(w, state);
 
   w.u32(tag("STAT"));
   state_io::write_stats(w, state.stats());
@@ -238,6 +299,9 @@ void restore(StateReader& in, SolverState& state, LoadedState& out) {
       if (code & kResidualIsMesh) state.set_residual_mesh(li, si, std::make_unique<InteractionMesh>(*state.mesh(li, si)));
       else if (code & kHasResidual) state.set_residual_mesh(li, si, state_io::read_mesh(in, bands));
     }
+
+  in.expect_tag(tag("SKYV"), "sky views");
+  read_sky_views(in, state);
 
   in.expect_tag(tag("STAT"), "stats");
   state.stats() = state_io::read_stats(in);

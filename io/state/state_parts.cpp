@@ -288,7 +288,7 @@ void write_stats(StateWriter& out, const Stats& s) {
                           s.illuminance_evaluations, s.interaction_meshes, s.links})
     out.u64(v);
   const MemoryBytes& m = s.memory_bytes;
-  for (std::uint64_t v : {m.patches, m.samples, m.meshes, m.links, m.acceleration_structure}) out.u64(v);
+  for (std::uint64_t v : {m.patches, m.samples, m.meshes, m.links, m.acceleration_structure, m.sky_views}) out.u64(v);
   out.u64(s.peak_rss_bytes);
   const SkippedWork& k = s.skipped;
   for (std::uint64_t v : {k.culled_pairs, k.unoccluded_pairs, k.receivers_facing_away,
@@ -327,7 +327,7 @@ Stats read_stats(StateReader& in) {
                            &s.illuminance_evaluations, &s.interaction_meshes, &s.links})
     *v = in.u64();
   MemoryBytes& m = s.memory_bytes;
-  for (std::uint64_t* v : {&m.patches, &m.samples, &m.meshes, &m.links, &m.acceleration_structure})
+  for (std::uint64_t* v : {&m.patches, &m.samples, &m.meshes, &m.links, &m.acceleration_structure, &m.sky_views})
     *v = in.u64();
   s.peak_rss_bytes = in.u64();
   SkippedWork& k = s.skipped;

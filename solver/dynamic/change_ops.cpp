@@ -88,6 +88,29 @@ int reshoot_around(SolverState& state, int l, std::span<const Box3> object, std:
   return recomputed;
 }
 
+// Drops the kept sky views (sky_view_cache.hpp) a change of geometry can alter: all of them when
+// an opening comes or goes; else those of removed surfaces, and of points whose view of the
+// openings the object (its boxes where it was and where it is) can cut, by the sky's shafts.
+void drop_sky_views(SolverState& state, std::span<const Box3> object, bool portals_change) {
+  SkyViewCache* views = state.sky_views();
+  if (views == nullptr) return;
+  if (portals_change) {
+    views->clear();
+    return;
+  }
+  for (std::size_t l = 0; l < state.layer_count(); ++l) {
+    if (state.layer(static_cast<int>(l)).natural != NaturalLight::Part::sky) continue;
+    const ShadowShafts shafts(state, static_cast<int>(l), object);
+    for (const ReceiverSurface& r : state.receivers()) {
+      if (!r.active()) {
+        views->erase(r.surface_id);
+        continue;
+      }
+      views->erase_if(r.surface_id, [&](const SkyViewCache::Key& key) { return shafts.may_change(Box3(key.point, key.point)); });
+    }
+  }
+}
+
 // The layers other than l whose light l received (a mesh of some light on one of its
 // surfaces, not one the culling let through that the walls kept dark), and so shadowed.
 std::vector<int> layers_lighting(const SolverState& state, int l) {
@@ -293,6 +316,7 @@ ChangeStats apply_change(SolverState& state, const ChangeSpec& change, const Sho
     const std::vector<Box3> object = surface_boxes(state, state.layer(l).surfaces);
     const bool portals_change = has_portal(state, state.layer(l).surfaces);
     state.remove_layer(l);
+    drop_sky_views(state, object, portals_change);
     for (int e : lit_it)
       if (state.layer(e).shots > 0) out.meshes_recomputed += reshoot_around(state, e, object, {}, portals_change, options);
     refresh_all_residues(state);
@@ -335,6 +359,7 @@ ChangeStats apply_change(SolverState& state, const ChangeSpec& change, const Sho
     }
     for (const Box3& b : surface_boxes(state, added)) object.push_back(b);
     portals_change = portals_change || has_portal(state, added);
+    drop_sky_views(state, object, portals_change);
     // Paper §3.3: of the layers that have shot, those whose light reaches the new surfaces
     // (either side: they shadow what is behind) re-shoot, which lights them and casts their
     // shadows, as do the layers that lit the moved surfaces where they were. The others would

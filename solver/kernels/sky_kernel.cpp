@@ -47,6 +47,7 @@ struct PortalPiece {
   double distance_m;
   double weight_sr;  // π F, the cosine-weighted solid angle of the piece
   int portal;
+  bool ground = false;  // below the point's horizon
 };
 
 void split_portal(const Vec3& point, const Vec3& normal, const Polygon& piece,
@@ -69,12 +70,15 @@ void split_portal(const Vec3& point, const Vec3& normal, const Polygon& piece,
     return;
   }
   if (at_point) return;
-  out.push_back(PortalPiece{to_centroid / distance, distance, kPi * form_factor, portal});
+  out.push_back(PortalPiece{to_centroid / distance, distance, kPi * form_factor, portal, false});
 }
 
-double portal_sky(const Vec3& point, const Vec3& normal, const SkyModel& sky, const RayCaster& rays,
-                  const SkySampling& settings, const std::vector<PortalOpening>& portals,
-                  SkyCounters& counters) {
+}  // namespace
+
+void portal_sky_view(const Vec3& point, const Vec3& normal, const RayCaster& rays,
+                     const SkySampling& settings, const std::vector<PortalOpening>& portals,
+                     SkyCounters& counters, std::vector<SkyViewPiece>& out) {
+  out.clear();
   std::vector<PortalPiece> pieces;
   for (std::size_t p = 0; p < portals.size(); ++p) {
     const PortalOpening& portal = portals[p];
@@ -88,11 +92,13 @@ double portal_sky(const Vec3& point, const Vec3& normal, const SkyModel& sky, co
     for (const Vec3& side : {Vec3(0, 0, 1), Vec3(0, 0, -1)}) {
       const Polygon part = clip_by_plane(visible, point, side);
       if (part.size() < 3 || polygon_area(part) <= 0.0) continue;
+      const std::size_t first = pieces.size();
       split_portal(point, normal, part, polygon_normal(part), static_cast<int>(p), 0, settings,
                    pieces);
+      for (std::size_t i = first; i < pieces.size(); ++i) pieces[i].ground = side.z() < 0.0;
     }
   }
-  if (pieces.empty()) return 0.0;
+  if (pieces.empty()) return;
   std::vector<ShadowRay> batch;
   batch.reserve(pieces.size());
   for (const PortalPiece& piece : pieces)
@@ -103,7 +109,6 @@ double portal_sky(const Vec3& point, const Vec3& normal, const SkyModel& sky, co
   rays.occluded(batch, blocked);
   counters.sky_rays += batch.size();
   counters.portal_pieces += pieces.size();
-  double sum = 0.0;
   for (std::size_t i = 0; i < pieces.size(); ++i) {
     if (blocked[i]) continue;
     const PortalPiece& piece = pieces[i];
@@ -115,10 +120,12 @@ double portal_sky(const Vec3& point, const Vec3& normal, const SkyModel& sky, co
         crossing.first_t < piece.distance_m - 1e-9 * (1.0 + piece.distance_m) &&
         faces_point(portals[static_cast<std::size_t>(crossing.first)], point))
       continue;
-    sum += sky.luminance_cd_m2(piece.direction) * piece.weight_sr * crossing.transmittance;
+    if (crossing.transmittance <= 0.0) continue;
+    out.push_back(make_sky_view_piece(piece.direction, piece.weight_sr * crossing.transmittance, piece.ground));
   }
-  return sum;
 }
+
+namespace {
 
 // Fraction of the sun reaching the point along `direction` (0 blocked, else the portals'
 // transmittance), for a batch of directions.
@@ -149,7 +156,9 @@ double sky_illuminance_lux(const Vec3& point, const Vec3& normal, const SkyModel
                            const std::vector<PortalOpening>& portals, SkyCounters& counters) {
   if (portals.empty())
     return patch_sky_illuminance_lux(point, normal, sky, rays, settings, counters);
-  return portal_sky(point, normal, sky, rays, settings, portals, counters);
+  static thread_local std::vector<SkyViewPiece> view;
+  portal_sky_view(point, normal, rays, settings, portals, counters, view);
+  return sky_view_illuminance_lux(view, sky);
 }
 
 double sun_illuminance_lux(const Vec3& point, const Vec3& normal, const SkyModel& sky,

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "solver/kernels/portal_opening.hpp"
+#include "solver/kernels/sky_view.hpp"
 #include "solver/photometry/cie_sky.hpp"
 #include "solver/raycast/ray_caster.hpp"
 
@@ -76,6 +77,12 @@ inline constexpr double kSunAngularRadiusDeg = 0.265;
 double sky_illuminance_lux(const Vec3& point, const Vec3& normal, const SkyModel& sky,
                            const RayCaster& rays, const SkySampling& settings,
                            const std::vector<PortalOpening>& portals, SkyCounters& counters);
+
+// The pieces of the portals through which the point sees sky or ground (the portal integral of
+// sky_illuminance_lux before the luminance: sky_view_illuminance_lux(out, sky) is its value).
+void portal_sky_view(const Vec3& point, const Vec3& normal, const RayCaster& rays,
+                     const SkySampling& settings, const std::vector<PortalOpening>& portals,
+                     SkyCounters& counters, std::vector<SkyViewPiece>& out);
 
 // E = E_dn cos i × the visible fraction of the solar disc × the transmittance of every portal
 // the sun's rays cross (0 without a sun, or facing away from it).

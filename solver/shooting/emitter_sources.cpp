@@ -73,6 +73,10 @@ EmitterIlluminance::EmitterIlluminance(const EmitterSet& set, int bands, const V
       ++cull.natural_light;
     }
   }
+  // A receiver's sky view is kept per point (a probe's, exclude_surface −1, is not).
+  if (natural_.part == NaturalLight::Part::sky && natural_.sky_views != nullptr && natural_.portals != nullptr &&
+      !natural_.portals->empty() && exclude_surface >= 0)
+    sky_view_shard_ = &natural_.sky_views->shard(exclude_surface);
   for (const auto& tree : set.surfaces) {
     if (tree->surface_id == exclude_surface && exclude_surface >= 0) continue;
     if (tree->abs_flux_lm <= 0.0) continue;
@@ -191,7 +195,19 @@ void EmitterIlluminance::evaluate(std::span<const Vec3> points, std::span<double
   for (const EmitterSurfaceTree* tree : surfaces_)
     for (std::size_t i = 0; i < points.size(); ++i)
       gather_surface(*tree, points[i], out.subspan(i * nb, nb));
-  if (natural_.part != NaturalLight::Part::none) {
+  if (sky_view_shard_ != nullptr) {
+    const std::lock_guard lock(sky_view_shard_->mutex);
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      auto it = sky_view_shard_->views.find(SkyViewCache::Key{points[i], normal_});
+      if (it == sky_view_shard_->views.end()) {
+        portal_sky_view(points[i], normal_, rays_, natural_.sky_sampling, *natural_.portals, sky_counters_,
+                        sky_view_);
+        it = sky_view_shard_->views.emplace(SkyViewCache::Key{points[i], normal_}, sky_view_).first;
+      }
+      const double natural_lux = sky_view_illuminance_lux(it->second, *natural_.sky);
+      for (std::size_t b = 0; b < nb; ++b) out[i * nb + b] += natural_lux;
+    }
+  } else if (natural_.part != NaturalLight::Part::none) {
     static const std::vector<PortalOpening> kNoPortals;
     const auto& portals = natural_.portals ? *natural_.portals : kNoPortals;
     for (std::size_t i = 0; i < points.size(); ++i) {

@@ -11,6 +11,7 @@
 #include "solver/geometry/occluder_culling.hpp"
 #include "solver/kernels/luminaire_kernel.hpp"
 #include "solver/kernels/sky_kernel.hpp"
+#include "solver/kernels/sky_view_cache.hpp"
 #include "solver/kernels/visible_form_factor.hpp"
 #include "solver/mesh/mesh_builder.hpp"
 #include "solver/shooting/emitter_tree.hpp"
@@ -33,6 +34,8 @@ struct NaturalLight {
   const std::vector<PortalOpening>* portals = nullptr;  // empty: the whole hemisphere is sampled
   SkySampling sky_sampling;
   SunSampling sun_sampling;
+  // Where receivers' views of the sky through the portals are kept (null: not kept).
+  SkyViewCache* sky_views = nullptr;
 };
 
 struct EmitterSet {
@@ -97,6 +100,8 @@ class EmitterIlluminance final : public PointIlluminance {
   std::uint64_t shadow_rays_ = 0;
   VisibilityCounters counters_;
   SkyCounters sky_counters_;
+  SkyViewCache::Shard* sky_view_shard_ = nullptr;  // the receiver's views, when kept
+  std::vector<SkyViewPiece> sky_view_;
   std::vector<std::int32_t> stack_;
 };
 

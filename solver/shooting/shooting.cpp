@@ -436,6 +436,7 @@ void update_mesh_stats(SolverState& state) {
   stats.patches = stats.leaf_patches = stats.sample_points = stats.interaction_meshes = 0;
   stats.per_layer.clear();
   stats.memory_bytes.patches = stats.memory_bytes.samples = stats.memory_bytes.meshes = 0;
+  stats.memory_bytes.sky_views = state.sky_views() != nullptr ? state.sky_views()->memory_bytes() : 0;
   for (std::size_t layer = 0; layer < state.layer_count(); ++layer)
     for (const ReceiverSurface& r : state.receivers()) {
       for (const InteractionMesh* m :

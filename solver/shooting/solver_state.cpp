@@ -169,6 +169,11 @@ SolverState::SolverState(const Scene& scene, const SolverSettings& settings)
   for (const InputSurface& s : scene.surfaces) stats_.convex_pieces += static_cast<int>(s.convex_pieces.size());
 }
 
+void SolverState::set_keep_sky_views(bool keep) {
+  if (!keep) sky_views_.reset();
+  else if (!sky_views_) sky_views_ = std::make_unique<SkyViewCache>();
+}
+
 void SolverState::set_sky(const SkySpec& spec) {
   sky_spec_ = spec;
   for (LayerRecord& layer : layers_)
@@ -360,6 +365,7 @@ EmitterSet SolverState::emitter_set(int l, bool with_reflection) const {
     set.natural.part = layer.natural;
     set.natural.sky = &*sky_;
     set.natural.portals = &portals_;
+    set.natural.sky_views = sky_views_.get();
     set.natural.sky_sampling.ray_epsilon_m = visibility_.ray_epsilon_m;
     set.natural.sky_sampling.ray_far_m = 100.0 * scene_diameter_m_;
     set.natural.sun_sampling.ray_epsilon_m = visibility_.ray_epsilon_m;

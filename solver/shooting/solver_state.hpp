@@ -105,6 +105,10 @@ class SolverState {
   const Stats& stats() const { return stats_; }
   const SkyModel* sky() const { return sky_ ? &*sky_ : nullptr; }
   const std::vector<PortalOpening>& portals() const { return portals_; }
+  // Receivers' views of the sky through the portals, kept for changes of sky and sun (null:
+  // not kept, set_keep_sky_views(false), for a solve nothing will change).
+  SkyViewCache* sky_views() const { return sky_views_.get(); }
+  void set_keep_sky_views(bool keep);
   // The sky as it stands after the changes so far (the scene's, initially).
   const std::optional<SkySpec>& sky_spec() const { return sky_spec_; }
 
@@ -170,6 +174,7 @@ class SolverState {
   std::optional<SkyModel> sky_;
   std::optional<SkySpec> sky_spec_;
   std::vector<PortalOpening> portals_;
+  std::unique_ptr<SkyViewCache> sky_views_ = std::make_unique<SkyViewCache>();
   Stats stats_;
   std::shared_ptr<const SurfaceSolution> surface_solution_;
   int added_surfaces_ = 0, added_layers_ = 0, added_materials_ = 0;

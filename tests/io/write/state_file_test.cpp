@@ -230,6 +230,55 @@ TEST_F(StateFileTest, ChangesAfterLoadingEqualChangesStraightAfterTheSolve) {
   EXPECT_EQ(loaded->state->scene().layers.back().name, "shelf");
 }
 
+TEST(StateFile, SkyViewsRoundTripAndServeTheSunChange) {
+  // A floor under a skylight (a portal facing down): the floor's sky views are kept, saved and
+  // loaded; a sun change on the loaded state then casts no sky ray (every view is found) and
+  // gives what it gives on the state that was saved.
+  test::TempDir dir;
+  const auto scene_path = dir.path() / "skylight.json";
+  write_text(scene_path, R"({
+    "materials": {"floor": {"reflectance": 0.3}, "glass": {"portal": true, "transmittance": 0.8}},
+    "geometry": [
+      {"polygon": [[0,0,0],[2,0,0],[2,2,0],[0,2,0]], "layer": "floor", "material": "floor"},
+      {"polygon": [[0.5,0.5,3],[0.5,1.5,3],[1.5,1.5,3],[1.5,0.5,3]], "layer": "skylight", "material": "glass"}],
+    "sky": {"type": 12, "diffuse_horizontal_lux": 10000,
+            "sun": {"altitude_deg": 60, "azimuth_deg": 180, "direct_normal_lux": 40000}}
+  })");
+  const Scene scene = load_scene(scene_path);
+  SolverState state(scene, scene.solver);
+  ShootingOptions options;
+  solve(state, options);
+  ASSERT_GT(state.sky_views()->view_count(), 0u);
+  const auto file = dir.path() / "skylight.state";
+  save_state(file, state, options, {});
+  LoadedState loaded = load_state(file);
+  ASSERT_NE(loaded.state->sky_views(), nullptr);
+  EXPECT_EQ(loaded.state->sky_views()->view_count(), state.sky_views()->view_count());
+  EXPECT_EQ(loaded.state->sky_views()->piece_count(), state.sky_views()->piece_count());
+  const auto again = dir.path() / "again.state";
+  save_state(again, *loaded.state, loaded.options, {});
+  EXPECT_EQ(read_bytes(file), read_bytes(again));
+  ShootingOptions correct_only;
+  correct_only.propagate_changes = false;
+  const std::string op = R"({"op": "set_sun", "altitude_deg": 40})";
+  apply_change(state, parse_change(op, "--op", state.scene(), {}, dir.path()), correct_only);
+  const std::uint64_t rays_before = loaded.state->stats().rays_cast;
+  apply_change(*loaded.state, parse_change(op, "--op", loaded.state->scene(), {}, dir.path()), correct_only);
+  // The same rays as the state that was never saved: its views were all restored.
+  expect_same_state(state, *loaded.state);
+  // A state solved without sky views saves none, loads without them, and casts the sky's rays
+  // again for the same change.
+  SolverState bare(scene, scene.solver);
+  bare.set_keep_sky_views(false);
+  solve(bare, options);
+  save_state(file, bare, options, {});
+  LoadedState bare_loaded = load_state(file);
+  const std::uint64_t bare_before = bare_loaded.state->stats().rays_cast;
+  apply_change(*bare_loaded.state, parse_change(op, "--op", bare_loaded.state->scene(), {}, dir.path()), correct_only);
+  EXPECT_LT(2 * (loaded.state->stats().rays_cast - rays_before), bare_loaded.state->stats().rays_cast - bare_before);
+  EXPECT_EQ(bare_loaded.state->sky_views(), nullptr);
+}
+
 TEST_F(StateFileTest, NotAStateFile) {
   const auto file = dir_.path() / "scene_as_state.state";
   write_text(file, kScene);

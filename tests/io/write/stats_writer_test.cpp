@@ -31,7 +31,7 @@ Stats sample_stats() {
   s.illuminance_evaluations = 18;
   s.interaction_meshes = 19;
   s.links = 20;
-  s.memory_bytes = {21, 22, 23, 24, 25};
+  s.memory_bytes = {21, 22, 23, 24, 25, 31};
   s.peak_rss_bytes = 26;
   s.skipped = {27, 28, 29, 30};
   s.energy_lm = {{"emitted", 3000.0}, {"absorbed", 2900.5}};
@@ -88,7 +88,8 @@ TEST(StatsWriter, JsonHoldsEveryKeyWithItsValue) {
                                                {"meshes", 23},
                                                {"links", 24},
                                                {"acceleration_structure", 25},
-                                               {"total", 21 + 22 + 23 + 24 + 25}}));
+                                               {"sky_views", 31},
+                                               {"total", 21 + 22 + 23 + 24 + 25 + 31}}));
   EXPECT_EQ(j["peak_rss_bytes"], 26);
   EXPECT_EQ(j["skipped"], (nlohmann::json{{"culled_pairs", 27},
                                           {"unoccluded_pairs", 28},

@@ -280,9 +280,10 @@ TEST(SkyKernel, OpeningWithAndWithoutPortalMatchesIntegral) {
     // edges located within the sub-cells: measured <= 0.25%).
     EXPECT_NEAR(without, expected, 0.02 * expected) << "case " << k;
     EXPECT_NEAR(without, with_portal, 0.02 * with_portal) << "case " << k;
-    // Transmittance scales the portal result exactly.
+    // Transmittance scales the portal result exactly, but for the pieces' weights being kept
+    // in single precision (sky_view.hpp: 6e-8 relative each).
     EXPECT_NEAR(sky_lux(c.point, c.normal, sky, *caster, defaults, {hole_portal(0.6, c.hole)}),
-                0.6 * with_portal, 1e-12 * expected);
+                0.6 * with_portal, 1e-7 * expected);
     if (k < 4) {
       // The original four cases, where even uniform sampling gets within 2%: 16384 patches
       // refined, and 4 × 4 rays through every one of 1024 patches unrefined (measured 0.75%).

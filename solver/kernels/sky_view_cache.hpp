@@ -1,0 +1,60 @@
+#pragma once
+// Sky views (sky_view.hpp) kept per receiver surface and point, so that a change of sky or sun
+// sums the new luminance over what each point saw instead of splitting the portals and casting
+// their rays again. A view is geometry only: it stays valid until a surface between the point
+// and the openings, or an opening, changes (the dynamic changes drop those).
+#include <cstddef>
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <mutex>
+#include <unordered_map>
+#include <vector>
+
+#include "solver/kernels/sky_view.hpp"
+
+namespace imrad {
+
+class SkyViewCache {
+ public:
+  // A point with its normal (views depend on both), compared bit for bit: the mesh builder
+  // evaluates the same points again wherever the new sky refines as the old one did.
+  struct Key {
+    Vec3 point, normal;
+    bool operator==(const Key& other) const {
+      return point == other.point && normal == other.normal;
+    }
+  };
+  struct KeyHash {
+    std::size_t operator()(const Key& key) const;
+  };
+  using Views = std::unordered_map<Key, std::vector<SkyViewPiece>, KeyHash>;
+
+  // The views on one receiver surface. A shard is locked by whoever uses it (one builder at a
+  // time in practice: meshes are built one receiver per task).
+  struct Shard {
+    std::mutex mutex;
+    Views views;
+  };
+
+  // The shard of a surface, made on first use.
+  Shard& shard(int surface);
+  // Drops a surface's views, or those of its points `drop` accepts.
+  void erase(int surface);
+  void erase_if(int surface, const std::function<bool(const Key&)>& drop);
+  void clear();
+
+  // For saving and restoring a state (io/state): every surface with views.
+  std::vector<int> surfaces() const;
+  const Views* views(int surface) const;
+
+  std::size_t view_count() const;
+  std::size_t piece_count() const;
+  std::size_t memory_bytes() const;
+
+ private:
+  mutable std::mutex shards_mutex_;
+  std::unordered_map<int, std::unique_ptr<Shard>> shards_;
+};
+
+}  // namespace imrad

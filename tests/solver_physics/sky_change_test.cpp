@@ -1,0 +1,207 @@
+// Changes of sky and sun on a daylit room against from-scratch solves (issue 6: within 1% RMS),
+// and the kept sky views (solver/kernels/sky_view_cache.hpp) against none: with them a new sky
+// gives the same meshes without casting the portals' rays again, and a geometry change drops
+// exactly the views it can alter.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "solver/dynamic/change_ops.hpp"
+#include "solver/results_builder.hpp"
+#include "tests/solver/test_scenes.hpp"
+
+namespace imrad {
+namespace {
+
+Polygon south_wall(double x0, double x1, double z0, double z1) {  // y = 0, facing +y (inwards)
+  return {Vec3(x0, 0, z0), Vec3(x0, 0, z1), Vec3(x1, 0, z1), Vec3(x1, 0, z0)};
+}
+
+// A 4 × 3 × 2.8 m room with a 2 × 1.3 m window in its south wall, a table, sky type 12 with
+// the sun low in the south, so that the sun's patch falls on the floor and the table.
+Scene daylit_room() {
+  Scene scene = testing::grey_scene();
+  scene.materials = {Material{"wall", {0.5}, 0.0, false, 1.0},
+                     Material{"wood", {0.4}, 0.0, false, 1.0},
+                     Material{"glass", {0.0}, 0.0, true, 0.8}};
+  testing::add_inward_box(scene, 4.0, 3.0, 2.8, false);  // layer "box"; surface 2 is the south wall
+  const int box = scene.surfaces[2].layer;
+  scene.surfaces[2] = testing::make_surface(2, south_wall(0, 1, 0, 2.8), box, 0);
+  for (const Polygon& p :
+       {south_wall(3, 4, 0, 2.8), south_wall(1, 3, 0, 0.9), south_wall(1, 3, 2.2, 2.8)})
+    scene.surfaces.push_back(
+        testing::make_surface(static_cast<int>(scene.surfaces.size()), p, box, 0));
+  scene.layers.push_back(Layer{"window"});
+  scene.surfaces.push_back(testing::make_surface(static_cast<int>(scene.surfaces.size()),
+                                                 south_wall(1, 3, 0.9, 2.2),
+                                                 static_cast<int>(scene.layers.size() - 1), 2));
+  scene.layers.push_back(Layer{"table"});
+  const int table = static_cast<int>(scene.layers.size() - 1);
+  for (bool up : {true, false})
+    scene.surfaces.push_back(testing::make_surface(
+        static_cast<int>(scene.surfaces.size()),
+        testing::rect_z(1.5, 1.0, 2.5, 2.0, up ? 0.75 : 0.749, up), table, 1));
+  SkySpec sky;
+  sky.type = 12;
+  sky.diffuse_horizontal_lux = 10000.0;
+  sky.sun = SunSpec{};
+  sky.sun->altitude_deg = 30.0;
+  sky.sun->azimuth_deg = 180.0;
+  sky.sun->direct_normal_lux = 40000.0;
+  scene.sky = sky;
+  scene.layers.push_back(Layer{"sky"});  // layers of their own, as the scene loader adds them
+  scene.layers.push_back(Layer{"sun"});
+  scene.solver.convergence = 2e-3;
+  return scene;
+}
+
+std::vector<ProbePoint> probes() {
+  std::vector<ProbePoint> p;
+  for (int i = 0; i < 8; ++i)
+    for (int j = 0; j < 6; ++j) {
+      const double x = 0.25 + 3.5 * i / 7.0, y = 0.25 + 2.5 * j / 5.0;
+      p.push_back({Vec3(x, y, 0.001), Vec3::UnitZ()});               // floor
+      p.push_back({Vec3(x, 2.999, 0.2 + 0.4 * j), -Vec3::UnitY()});  // north wall
+      p.push_back({Vec3(x, y, 2.799), -Vec3::UnitZ()});              // ceiling
+    }
+  return p;
+}
+
+double rms_relative(const ProbeResult& a, const ProbeResult& b) {
+  double sum = 0.0, mean = 0.0;
+  for (std::size_t i = 0; i < a.total_lux.size(); ++i) {
+    sum += std::pow(a.total_lux[i] - b.total_lux[i], 2);
+    mean += b.total_lux[i];
+  }
+  mean /= static_cast<double>(a.total_lux.size());
+  return std::sqrt(sum / static_cast<double>(a.total_lux.size())) / mean;
+}
+
+ChangeSpec sun_change(double altitude_deg, double azimuth_deg) {
+  ChangeSpec c;
+  c.op = "set_sun";
+  c.sun = *daylit_room().sky->sun;
+  c.sun->altitude_deg = altitude_deg;
+  c.sun->azimuth_deg = azimuth_deg;
+  return c;
+}
+
+// The table raised and slid towards the window: it shadows other points' view of the sky.
+ChangeSpec table_move() {
+  ChangeSpec c;
+  c.op = "move";
+  c.layer = "table";
+  c.values = {0.0, -0.6, 0.3, 0.0, 0.0, 0.0};
+  return c;
+}
+
+int sky_layer(const SolverState& state) {
+  for (std::size_t l = 0; l < state.layer_count(); ++l)
+    if (state.layer(static_cast<int>(l)).natural == NaturalLight::Part::sky)
+      return static_cast<int>(l);
+  return -1;
+}
+
+// The largest difference between two states' IM(sky,R), relative to the largest value.
+double sky_mesh_difference(const SolverState& a, const SolverState& b) {
+  const int l = sky_layer(a);
+  double worst = 0.0, largest = 0.0;
+  for (const ReceiverSurface& r : a.receivers()) {
+    const InteractionMesh* x = a.mesh(l, r.surface_id);
+    const InteractionMesh* y = b.mesh(l, r.surface_id);
+    if ((x == nullptr) != (y == nullptr)) return 1.0;
+    if (x == nullptr) continue;
+    if (x->values().size() != y->values().size()) return 1.0;
+    for (std::size_t i = 0; i < x->values().size(); ++i) {
+      worst = std::max(worst, std::abs(static_cast<double>(x->values()[i]) -
+                                       static_cast<double>(y->values()[i])));
+      largest = std::max(largest, std::abs(static_cast<double>(y->values()[i])));
+    }
+  }
+  return largest > 0.0 ? worst / largest : 0.0;
+}
+
+void expect_matches_scratch(const ChangeSpec& change, Scene after) {
+  SolverState state(daylit_room(), daylit_room().solver);
+  solve(state, ShootingOptions{});
+  apply_change(state, change, ShootingOptions{});
+  after.solver = daylit_room().solver;
+  SolverState scratch(after, after.solver);
+  solve(scratch, ShootingOptions{});
+  const double rms = rms_relative(probe(state, probes()), probe(scratch, probes()));
+  std::cout << "[ measured ] " << change.op << ": RMS " << 100.0 * rms << "% from scratch\n";
+  EXPECT_LT(rms, 0.01) << change.op;
+}
+
+TEST(SkyChanges, SetSunMatchesScratch) {
+  Scene after = daylit_room();
+  after.sky->sun->altitude_deg = 12.0;
+  after.sky->sun->azimuth_deg = 150.0;
+  expect_matches_scratch(sun_change(12.0, 150.0), after);
+}
+
+TEST(SkyChanges, SetSkyMatchesScratch) {
+  Scene after = daylit_room();
+  after.sky->type = 3;
+  after.sky->diffuse_horizontal_lux = 7000.0;
+  after.sky->sun.reset();
+  ChangeSpec c;
+  c.op = "set_sky";
+  c.sky = *after.sky;
+  expect_matches_scratch(c, after);
+}
+
+// Two states, solved alike, one keeping sky views and one not, changed alike.
+struct Pair {
+  SolverState kept{daylit_room(), daylit_room().solver};
+  SolverState none{daylit_room(), daylit_room().solver};
+  Pair() {
+    none.set_keep_sky_views(false);
+    solve(kept, ShootingOptions{});
+    solve(none, ShootingOptions{});
+  }
+};
+
+TEST(SkyChanges, KeptSkyViewsGiveTheSameSkyWithoutThePortalsRays) {
+  Pair p;
+  ASSERT_NE(p.kept.sky_views(), nullptr);
+  EXPECT_GT(p.kept.sky_views()->view_count(), 100u);
+  ShootingOptions correct_only;
+  correct_only.propagate_changes = false;
+  const std::uint64_t kept_before = p.kept.stats().rays_cast,
+                      none_before = p.none.stats().rays_cast;
+  apply_change(p.kept, sun_change(12.0, 150.0), correct_only);
+  apply_change(p.none, sun_change(12.0, 150.0), correct_only);
+  // The same values from the same pieces (the view is geometry only): the same meshes.
+  EXPECT_LT(sky_mesh_difference(p.kept, p.none), 1e-12);
+  const double kept_rays = static_cast<double>(p.kept.stats().rays_cast - kept_before);
+  const double none_rays = static_cast<double>(p.none.stats().rays_cast - none_before);
+  std::cout << "[ measured ] set_sun correction: " << kept_rays << " rays with sky views, "
+            << none_rays << " without\n";
+  // What is left is the sun's rays and the sky's points the new sky refines anew.
+  EXPECT_LT(kept_rays, 0.25 * none_rays);
+}
+
+TEST(SkyChanges, AGeometryChangeDropsTheSkyViewsItCanAlter) {
+  Pair p;
+  const SkyViewCache& views = *p.kept.sky_views();
+  std::vector<std::pair<int, SkyViewCache::Key>> before;
+  for (int s : views.surfaces())
+    for (const auto& entry : *views.views(s)) before.emplace_back(s, entry.first);
+  for (SolverState* s : {&p.kept, &p.none}) apply_change(*s, table_move(), ShootingOptions{});
+  std::size_t kept = 0;
+  for (const auto& [s, key] : before)
+    kept += views.views(s) != nullptr && views.views(s)->count(key) ? 1 : 0;
+  std::cout << "[ measured ] the move kept " << kept << " of " << before.size() << " sky views\n";
+  // Some views are dropped (the table's, the floor's near it), not all (most of the walls').
+  EXPECT_LT(kept, before.size());
+  EXPECT_GT(kept, before.size() / 4);
+  ShootingOptions correct_only;
+  correct_only.propagate_changes = false;
+  for (SolverState* s : {&p.kept, &p.none}) apply_change(*s, sun_change(12.0, 150.0), correct_only);
+  // A view the move altered and that were kept would differ here from a fresh evaluation.
+  EXPECT_LT(sky_mesh_difference(p.kept, p.none), 1e-12);
+}
+
+}  // namespace
+}  // namespace imrad
