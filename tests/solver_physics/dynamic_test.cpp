@@ -10,6 +10,7 @@
 #include "solver/results_builder.hpp"
 #include "solver/shooting/residues.hpp"
 #include "tests/solver/test_scenes.hpp"
+#include "tests/solver_physics/probe_compare.hpp"
 
 namespace imrad {
 namespace {
@@ -42,15 +43,7 @@ std::vector<ProbePoint> probes() {
   return p;
 }
 
-double rms_relative(const ProbeResult& a, const ProbeResult& b) {
-  double sum = 0.0, mean = 0.0;
-  for (std::size_t i = 0; i < a.total_lux.size(); ++i) {
-    sum += std::pow(a.total_lux[i] - b.total_lux[i], 2);
-    mean += b.total_lux[i];
-  }
-  mean /= static_cast<double>(a.total_lux.size());
-  return std::sqrt(sum / static_cast<double>(a.total_lux.size())) / mean;
-}
+using testing::rms_relative;
 
 void expect_matches_scratch(const Scene& before, const Scene& after, const ChangeSpec& change,
                             bool expect_no_recompute) {
