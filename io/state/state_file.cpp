@@ -161,7 +161,9 @@ void read_sky_views(StateReader& in, SolverState& state) {
         piece.direction = in.u32();
         piece.weight_sr = in.f32();
       }
-      shard.views.emplace(key, std::move(pieces));
+      if (views.record(shard, key, std::move(pieces)) == nullptr)
+        in.corrupt(fmt::format("sky views of surface {}: a point twice, or more than {} pieces", s,
+                               SkyViewCache::kDefaultMaxPieces));
     }
   }
 }

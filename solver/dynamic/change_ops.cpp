@@ -94,20 +94,19 @@ int reshoot_around(SolverState& state, int l, std::span<const Box3> object, std:
 void drop_sky_views(SolverState& state, std::span<const Box3> object, bool portals_change) {
   SkyViewCache* views = state.sky_views();
   if (views == nullptr) return;
-  if (portals_change) {
+  int sky = -1;
+  for (std::size_t l = 0; l < state.layer_count(); ++l)
+    if (state.layer(static_cast<int>(l)).natural == NaturalLight::Part::sky) sky = static_cast<int>(l);
+  // Without a sky layer now (a sky of no diffuse light) there are no shafts to test with, and
+  // a later set_sky may bring the sky back: nothing is kept.
+  if (portals_change || sky < 0) {
     views->clear();
     return;
   }
-  for (std::size_t l = 0; l < state.layer_count(); ++l) {
-    if (state.layer(static_cast<int>(l)).natural != NaturalLight::Part::sky) continue;
-    const ShadowShafts shafts(state, static_cast<int>(l), object);
-    for (const ReceiverSurface& r : state.receivers()) {
-      if (!r.active()) {
-        views->erase(r.surface_id);
-        continue;
-      }
-      views->erase_if(r.surface_id, [&](const SkyViewCache::Key& key) { return shafts.may_change(Box3(key.point, key.point)); });
-    }
+  const ShadowShafts shafts(state, sky, object);
+  for (const ReceiverSurface& r : state.receivers()) {
+    if (!r.active()) views->erase(r.surface_id);
+    else views->erase_if(r.surface_id, [&](const SkyViewCache::Key& key) { return shafts.may_change(Box3(key.point, key.point)); });
   }
 }
 

@@ -6,13 +6,12 @@
 namespace imrad {
 
 std::size_t SkyViewCache::KeyHash::operator()(const Key& key) const {
-  // FNV-1a over the coordinates' bits (+0 and −0 never both occur: points come from one mesh
-  // builder's arithmetic).
+  // FNV-1a over the coordinates' bits.
   std::uint64_t h = 1469598103934665603ULL;
   const double values[6] = {key.point.x(),  key.point.y(),  key.point.z(),
                             key.normal.x(), key.normal.y(), key.normal.z()};
   for (double v : values) {
-    h ^= std::bit_cast<std::uint64_t>(v);
+    h ^= std::bit_cast<std::uint64_t>(v + 0.0);  // −0 hashes as +0, as == has them equal
     h *= 1099511628211ULL;
     h ^= h >> 29U;
   }
@@ -26,9 +25,35 @@ SkyViewCache::Shard& SkyViewCache::shard(int surface) {
   return *s;
 }
 
+const std::vector<SkyViewPiece>* SkyViewCache::record(Shard& shard, const Key& key,
+                                                      std::vector<SkyViewPiece> pieces) {
+  const std::size_t n = pieces.size();
+  std::size_t held = pieces_.load();
+  do {
+    if (held + n > max_pieces_) return nullptr;
+  } while (!pieces_.compare_exchange_weak(held, held + n));
+  const auto [it, inserted] = shard.views.emplace(key, std::move(pieces));
+  if (!inserted) {
+    pieces_ -= n;
+    return nullptr;
+  }
+  return &it->second;
+}
+
+namespace {
+std::size_t pieces_in(const SkyViewCache::Views& views) {
+  std::size_t n = 0;
+  for (const auto& [key, pieces] : views) n += pieces.size();
+  return n;
+}
+}  // namespace
+
 void SkyViewCache::erase(int surface) {
   const std::lock_guard lock(shards_mutex_);
-  shards_.erase(surface);
+  const auto it = shards_.find(surface);
+  if (it == shards_.end()) return;
+  pieces_ -= pieces_in(it->second->views);
+  shards_.erase(it);
 }
 
 void SkyViewCache::erase_if(int surface, const std::function<bool(const Key&)>& drop) {
@@ -36,12 +61,17 @@ void SkyViewCache::erase_if(int surface, const std::function<bool(const Key&)>& 
   const auto it = shards_.find(surface);
   if (it == shards_.end()) return;
   const std::lock_guard shard_lock(it->second->mutex);
-  std::erase_if(it->second->views, [&](const auto& entry) { return drop(entry.first); });
+  std::erase_if(it->second->views, [&](const auto& entry) {
+    if (!drop(entry.first)) return false;
+    pieces_ -= entry.second.size();
+    return true;
+  });
 }
 
 void SkyViewCache::clear() {
   const std::lock_guard lock(shards_mutex_);
   shards_.clear();
+  pieces_ = 0;
 }
 
 std::vector<int> SkyViewCache::surfaces() const {
@@ -67,11 +97,7 @@ std::size_t SkyViewCache::view_count() const {
 }
 
 std::size_t SkyViewCache::piece_count() const {
-  const std::lock_guard lock(shards_mutex_);
-  std::size_t n = 0;
-  for (const auto& [surface, shard] : shards_)
-    for (const auto& [key, pieces] : shard->views) n += pieces.size();
-  return n;
+  return pieces_.load();
 }
 
 std::size_t SkyViewCache::memory_bytes() const {

@@ -3,6 +3,7 @@
 // sums the new luminance over what each point saw instead of splitting the portals and casting
 // their rays again. A view is geometry only: it stays valid until a surface between the point
 // and the openings, or an opening, changes (the dynamic changes drop those).
+#include <atomic>
 #include <cstddef>
 #include <cstdint>
 #include <functional>
@@ -37,14 +38,25 @@ class SkyViewCache {
     Views views;
   };
 
+  // At most max_pieces pieces are kept (8 bytes each; the default, 64 M, is 512 MB: the three
+  // data offices keep 3.3 M); past it new views are not kept and are computed as if none were.
+  explicit SkyViewCache(std::size_t max_pieces = kDefaultMaxPieces) : max_pieces_(max_pieces) {}
+  static constexpr std::size_t kDefaultMaxPieces = std::size_t{64} << 20U;
+
   // The shard of a surface, made on first use.
   Shard& shard(int surface);
+  // Keeps a view in a shard (whose lock the caller holds) and returns it where it is kept, or
+  // null when it would pass the budget (or the point has one already).
+  const std::vector<SkyViewPiece>* record(Shard& shard, const Key& key,
+                                          std::vector<SkyViewPiece> pieces);
   // Drops a surface's views, or those of its points `drop` accepts.
   void erase(int surface);
   void erase_if(int surface, const std::function<bool(const Key&)>& drop);
   void clear();
 
-  // For saving and restoring a state (io/state): every surface with views.
+  // For saving and restoring a state (io/state), and statistics: these read the shards without
+  // their locks, so no mesh may be building meanwhile (callers are serial).
+  // Every surface with views:
   std::vector<int> surfaces() const;
   const Views* views(int surface) const;
 
@@ -53,6 +65,8 @@ class SkyViewCache {
   std::size_t memory_bytes() const;
 
  private:
+  std::size_t max_pieces_;
+  std::atomic<std::size_t> pieces_{0};
   mutable std::mutex shards_mutex_;
   std::unordered_map<int, std::unique_ptr<Shard>> shards_;
 };

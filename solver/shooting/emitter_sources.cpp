@@ -198,13 +198,16 @@ void EmitterIlluminance::evaluate(std::span<const Vec3> points, std::span<double
   if (sky_view_shard_ != nullptr) {
     const std::lock_guard lock(sky_view_shard_->mutex);
     for (std::size_t i = 0; i < points.size(); ++i) {
-      auto it = sky_view_shard_->views.find(SkyViewCache::Key{points[i], normal_});
-      if (it == sky_view_shard_->views.end()) {
+      const SkyViewCache::Key key{points[i], normal_};
+      const auto it = sky_view_shard_->views.find(key);
+      const std::vector<SkyViewPiece>* view = it != sky_view_shard_->views.end() ? &it->second : nullptr;
+      if (view == nullptr) {
         portal_sky_view(points[i], normal_, rays_, natural_.sky_sampling, *natural_.portals, sky_counters_,
                         sky_view_);
-        it = sky_view_shard_->views.emplace(SkyViewCache::Key{points[i], normal_}, sky_view_).first;
+        view = natural_.sky_views->record(*sky_view_shard_, key, sky_view_);
+        if (view == nullptr) view = &sky_view_;  // past the budget: not kept
       }
-      const double natural_lux = sky_view_illuminance_lux(it->second, *natural_.sky);
+      const double natural_lux = sky_view_illuminance_lux(*view, *natural_.sky);
       for (std::size_t b = 0; b < nb; ++b) out[i * nb + b] += natural_lux;
     }
   } else if (natural_.part != NaturalLight::Part::none) {

@@ -196,5 +196,23 @@ TEST(SkyChanges, AGeometryChangeDropsTheSkyViewsItCanAlter) {
   EXPECT_LT(sky_mesh_difference(p.kept, p.none), 1e-12);
 }
 
+TEST(SkyChanges, ViewsAreNotKeptThroughAGeometryChangeWhileTheSkyIsDark) {
+  // A sky of no diffuse light has no sky layer, so no shafts: a move then drops every view,
+  // and the sky brought back afterwards is evaluated afresh.
+  Pair p;
+  ChangeSpec dark, back;
+  dark.op = back.op = "set_sky";
+  dark.sky = back.sky = *daylit_room().sky;
+  dark.sky->diffuse_horizontal_lux = 0.0;
+  ShootingOptions correct_only;
+  correct_only.propagate_changes = false;
+  for (SolverState* s : {&p.kept, &p.none}) {
+    apply_change(*s, dark, correct_only);
+    apply_change(*s, table_move(), correct_only);
+    apply_change(*s, back, correct_only);
+  }
+  EXPECT_LT(sky_mesh_difference(p.kept, p.none), 1e-12);
+}
+
 }  // namespace
 }  // namespace imrad

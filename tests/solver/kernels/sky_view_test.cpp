@@ -8,6 +8,7 @@
 #include <cmath>
 #include <random>
 
+#include "solver/kernels/polygon_form_factor.hpp"
 #include "solver/kernels/sky_kernel.hpp"
 #include "solver/kernels/sky_view_cache.hpp"
 #include "solver/raycast/ray_caster.hpp"
@@ -102,8 +103,35 @@ TEST(SkyView, AViewRecordedUnderOneSkyGivesAnotherSkyExactly) {
     EXPECT_EQ(sky_view_illuminance_lux(view, before),
               sky_illuminance_lux(p, n, before, *caster, settings, portals, fresh));
     EXPECT_NE(sky_view_illuminance_lux(view, after), sky_view_illuminance_lux(view, before));
-    // Blocked pieces (the post) and none of zero weight are kept.
-    EXPECT_LE(view.size(), recorded.portal_pieces);
+  }
+  // The post outside blocks part of the floor's view: its pieces are not kept.
+  SkyCounters counters;
+  std::vector<SkyViewPiece> view;
+  portal_sky_view(points[0].first, points[0].second, *caster, settings, portals, counters, view);
+  EXPECT_LT(view.size(), counters.portal_pieces);
+}
+
+TEST(SkyView, AnUnblockedViewUnderAUniformSkyIsTheWindowsFormFactor) {
+  // Without the post, a floor point sees the whole window above its horizon: under a uniform
+  // sky E = T L π F(window), whatever pieces the window was split into (form factors add).
+  std::vector<Polygon> walls = room();
+  walls.pop_back();
+  const auto caster = make_embree_ray_caster(walls);
+  const Polygon window = wall_y0(1, 0.9, 3, 2.2);
+  const std::vector<PortalOpening> portals{PortalOpening{window, Vec3::UnitY(), 0.8}};
+  SkySpec uniform;
+  uniform.type = 0;
+  uniform.diffuse_horizontal_lux = 10000.0;
+  const SkyModel sky = make_sky_model(uniform);
+  for (const Vec3& p : {Vec3(2, 1.5, 0.001), Vec3(0.5, 2.5, 0.001), Vec3(3.5, 0.3, 0.001)}) {
+    SkyCounters counters;
+    std::vector<SkyViewPiece> view;
+    portal_sky_view(p, Vec3::UnitZ(), *caster, SkySampling{}, portals, counters, view);
+    EXPECT_EQ(view.size(), counters.portal_pieces);  // nothing blocks
+    const double expected = 0.8 * sky.zenith_luminance_cd_m2() * M_PI *
+                            point_polygon_form_factor(p, Vec3::UnitZ(), window);
+    // The weights are floats (6e-8 relative each).
+    EXPECT_NEAR(sky_view_illuminance_lux(view, sky), expected, 1e-6 * expected);
   }
 }
 
@@ -113,10 +141,12 @@ TEST(SkyViewCache, KeepsViewsPerSurfaceAndDropsThemOnRequest) {
   const std::vector<SkyViewPiece> two{make_sky_view_piece(Vec3(0, -1, 1).normalized(), 0.1, false),
                                       make_sky_view_piece(Vec3(0, -1, -1).normalized(), 0.2, true)};
   for (int i = 0; i < 10; ++i)
-    cache.shard(3).views.emplace(SkyViewCache::Key{Vec3(i, 0, 0), n}, two);
-  cache.shard(5).views.emplace(SkyViewCache::Key{Vec3(0, 0, 0), n}, two);
+    ASSERT_NE(cache.record(cache.shard(3), SkyViewCache::Key{Vec3(i, 0, 0), n}, two), nullptr);
+  ASSERT_NE(cache.record(cache.shard(5), SkyViewCache::Key{Vec3(0, 0, 0), n}, two), nullptr);
+  // A point that has a view keeps it.
+  EXPECT_EQ(cache.record(cache.shard(5), SkyViewCache::Key{Vec3(0, 0, 0), n}, two), nullptr);
   // The same point with another normal is another view.
-  cache.shard(5).views.emplace(SkyViewCache::Key{Vec3(0, 0, 0), -n}, two);
+  ASSERT_NE(cache.record(cache.shard(5), SkyViewCache::Key{Vec3(0, 0, 0), -n}, two), nullptr);
   EXPECT_EQ(cache.view_count(), 12u);
   EXPECT_EQ(cache.piece_count(), 24u);
   EXPECT_EQ(cache.surfaces(), (std::vector<int>{3, 5}));
@@ -127,8 +157,24 @@ TEST(SkyViewCache, KeepsViewsPerSurfaceAndDropsThemOnRequest) {
   cache.erase(5);
   EXPECT_EQ(cache.views(5), nullptr);
   EXPECT_EQ(cache.view_count(), 4u);
+  EXPECT_EQ(cache.piece_count(), 8u);
   cache.clear();
   EXPECT_EQ(cache.view_count(), 0u);
+  EXPECT_EQ(cache.piece_count(), 0u);
+}
+
+TEST(SkyViewCache, KeepsNoViewPastItsBudget) {
+  SkyViewCache cache(5);
+  const std::vector<SkyViewPiece> two(2, make_sky_view_piece(Vec3::UnitZ(), 0.1, false));
+  SkyViewCache::Shard& shard = cache.shard(0);
+  EXPECT_NE(cache.record(shard, SkyViewCache::Key{Vec3(0, 0, 0), Vec3::UnitZ()}, two), nullptr);
+  EXPECT_NE(cache.record(shard, SkyViewCache::Key{Vec3(1, 0, 0), Vec3::UnitZ()}, two), nullptr);
+  EXPECT_EQ(cache.record(shard, SkyViewCache::Key{Vec3(2, 0, 0), Vec3::UnitZ()}, two), nullptr);
+  EXPECT_EQ(cache.piece_count(), 4u);
+  // Room again once views are dropped.
+  cache.erase_if(0, [](const SkyViewCache::Key& k) { return k.point.x() == 0.0; });
+  EXPECT_NE(cache.record(shard, SkyViewCache::Key{Vec3(2, 0, 0), Vec3::UnitZ()}, two), nullptr);
+  EXPECT_EQ(cache.view_count(), 2u);
 }
 
 }  // namespace
