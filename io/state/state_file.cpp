@@ -133,7 +133,7 @@ void write_sky_views(StateWriter& w, const SolverState& state) {
       for (int k = 0; k < 3; ++k) w.f64(key.normal[k]);
       w.u64(pieces.size());
       for (const SkyViewPiece& piece : pieces) {
-        w.u32(piece.direction);
+        w.u32(piece.code);
         w.f32(piece.weight_sr);
       }
     }
@@ -158,7 +158,7 @@ void read_sky_views(StateReader& in, SolverState& state) {
       for (int k = 0; k < 3; ++k) key.normal[k] = in.f64();
       std::vector<SkyViewPiece> pieces(in.count(8));
       for (SkyViewPiece& piece : pieces) {
-        piece.direction = in.u32();
+        piece.code = in.u32();
         piece.weight_sr = in.f32();
       }
       if (views.record(shard, key, std::move(pieces)) == nullptr)

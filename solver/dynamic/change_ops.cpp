@@ -1,5 +1,7 @@
 #include "solver/dynamic/change_ops.hpp"
 
+#include <tbb/parallel_for.h>
+
 #include <algorithm>
 #include <chrono>
 #include <stdexcept>
@@ -88,10 +90,11 @@ int reshoot_around(SolverState& state, int l, std::span<const Box3> object, std:
   return recomputed;
 }
 
-// Drops the kept sky views (sky_view_cache.hpp) a change of geometry can alter: all of them when
-// an opening comes or goes; else those of removed surfaces, and of points whose view of the
-// openings the object (its boxes where it was and where it is) can cut, by the sky's shafts.
-void drop_sky_views(SolverState& state, std::span<const Box3> object, bool portals_change) {
+// Brings the kept sky views (sky_view_cache.hpp) up to a change of geometry: drops them all
+// when an opening comes or goes (the pieces are the openings'), and those of removed surfaces;
+// casts again the rays of views at points whose view of the openings the object (its boxes
+// where it was and where it is) can cut, by the sky's shafts.
+void refresh_sky_views(SolverState& state, std::span<const Box3> object, bool portals_change) {
   SkyViewCache* views = state.sky_views();
   if (views == nullptr) return;
   int sky = -1;
@@ -103,11 +106,21 @@ void drop_sky_views(SolverState& state, std::span<const Box3> object, bool porta
     views->clear();
     return;
   }
-  const ShadowShafts shafts(state, sky, object);
-  for (const ReceiverSurface& r : state.receivers()) {
+  const auto& receivers = state.receivers();
+  for (const ReceiverSurface& r : receivers)
     if (!r.active()) views->erase(r.surface_id);
-    else views->erase_if(r.surface_id, [&](const SkyViewCache::Key& key) { return shafts.may_change(Box3(key.point, key.point)); });
-  }
+  const ShadowShafts shafts(state, sky, object);
+  const SkySampling sampling = state.sky_sampling();
+  std::vector<std::uint64_t> rays(receivers.size(), 0);
+  tbb::parallel_for(std::size_t{0}, receivers.size(), [&](std::size_t i) {
+    if (!receivers[i].active()) return;
+    SkyCounters counters;
+    views->for_each(receivers[i].surface_id, [&](const SkyViewCache::Key& key, std::vector<SkyViewPiece>& pieces) {
+      if (shafts.may_change(Box3(key.point, key.point))) retrace_sky_view(key.point, state.rays(), sampling, pieces, counters);
+    });
+    rays[i] = counters.sky_rays;
+  });
+  for (std::uint64_t n : rays) state.stats().rays_cast += n;
 }
 
 // The layers other than l whose light l received (a mesh of some light on one of its
@@ -315,7 +328,7 @@ ChangeStats apply_change(SolverState& state, const ChangeSpec& change, const Sho
     const std::vector<Box3> object = surface_boxes(state, state.layer(l).surfaces);
     const bool portals_change = has_portal(state, state.layer(l).surfaces);
     state.remove_layer(l);
-    drop_sky_views(state, object, portals_change);
+    refresh_sky_views(state, object, portals_change);
     for (int e : lit_it)
       if (state.layer(e).shots > 0) out.meshes_recomputed += reshoot_around(state, e, object, {}, portals_change, options);
     refresh_all_residues(state);
@@ -358,7 +371,7 @@ ChangeStats apply_change(SolverState& state, const ChangeSpec& change, const Sho
     }
     for (const Box3& b : surface_boxes(state, added)) object.push_back(b);
     portals_change = portals_change || has_portal(state, added);
-    drop_sky_views(state, object, portals_change);
+    refresh_sky_views(state, object, portals_change);
     // Paper §3.3: of the layers that have shot, those whose light reaches the new surfaces
     // (either side: they shadow what is behind) re-shoot, which lights them and casts their
     // shadows, as do the layers that lit the moved surfaces where they were. The others would

@@ -99,10 +99,16 @@ void portal_sky_view(const Vec3& point, const Vec3& normal, const RayCaster& ray
     }
   }
   if (pieces.empty()) return;
+  // Each piece's ray goes along its kept (quantised) direction, so that casting a kept view's
+  // rays again (retrace_sky_view) gives what this does.
+  std::vector<SkyViewPiece> candidates;
   std::vector<ShadowRay> batch;
+  candidates.reserve(pieces.size());
   batch.reserve(pieces.size());
-  for (const PortalPiece& piece : pieces)
-    batch.push_back(ShadowRay{point, piece.direction, settings.ray_epsilon_m, settings.ray_far_m});
+  for (const PortalPiece& piece : pieces) {
+    candidates.push_back(make_sky_view_piece(piece.direction, piece.weight_sr, piece.ground));
+    batch.push_back(ShadowRay{point, sky_view_direction(candidates.back()), settings.ray_epsilon_m, settings.ray_far_m});
+  }
   std::vector<std::uint8_t> blocked(batch.size());
   // One ray covers both legs: point → portal inside, portal → far away outside (portals are
   // not in the BVH, so the ray runs on through the opening and must escape).
@@ -110,19 +116,34 @@ void portal_sky_view(const Vec3& point, const Vec3& normal, const RayCaster& ray
   counters.sky_rays += batch.size();
   counters.portal_pieces += pieces.size();
   for (std::size_t i = 0; i < pieces.size(); ++i) {
-    if (blocked[i]) continue;
     const PortalPiece& piece = pieces[i];
     const PortalCrossing crossing =
-        cross_portals(portals, point, piece.direction, settings.ray_epsilon_m, settings.ray_far_m);
+        cross_portals(portals, point, batch[i].direction, settings.ray_epsilon_m, settings.ray_far_m);
     // Counted at the first portal it crosses only, when that one samples this direction
-    // itself (it faces the point), so overlapping portals do not count the sky twice.
+    // itself (it faces the point), so overlapping portals do not count the sky twice. That,
+    // and the transmittance, are the portals' alone: kept for blocked pieces too.
     if (crossing.first >= 0 && crossing.first != piece.portal &&
         crossing.first_t < piece.distance_m - 1e-9 * (1.0 + piece.distance_m) &&
         faces_point(portals[static_cast<std::size_t>(crossing.first)], point))
       continue;
     if (crossing.transmittance <= 0.0) continue;
-    out.push_back(make_sky_view_piece(piece.direction, piece.weight_sr * crossing.transmittance, piece.ground));
+    SkyViewPiece kept = candidates[i];
+    kept.weight_sr = static_cast<float>(piece.weight_sr * crossing.transmittance);
+    set_sky_view_blocked(kept, blocked[i] != 0);
+    out.push_back(kept);
   }
+}
+
+void retrace_sky_view(const Vec3& point, const RayCaster& rays, const SkySampling& settings,
+                      std::vector<SkyViewPiece>& view, SkyCounters& counters) {
+  std::vector<ShadowRay> batch;
+  batch.reserve(view.size());
+  for (const SkyViewPiece& piece : view)
+    batch.push_back(ShadowRay{point, sky_view_direction(piece), settings.ray_epsilon_m, settings.ray_far_m});
+  std::vector<std::uint8_t> blocked(batch.size());
+  rays.occluded(batch, blocked);
+  counters.sky_rays += batch.size();
+  for (std::size_t i = 0; i < view.size(); ++i) set_sky_view_blocked(view[i], blocked[i] != 0);
 }
 
 namespace {

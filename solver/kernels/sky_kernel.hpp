@@ -78,11 +78,16 @@ double sky_illuminance_lux(const Vec3& point, const Vec3& normal, const SkyModel
                            const RayCaster& rays, const SkySampling& settings,
                            const std::vector<PortalOpening>& portals, SkyCounters& counters);
 
-// The pieces of the portals through which the point sees sky or ground (the portal integral of
-// sky_illuminance_lux before the luminance: sky_view_illuminance_lux(out, sky) is its value).
+// The pieces of the portals through which the point would see sky or ground, those whose ray
+// is blocked flagged (the portal integral of sky_illuminance_lux before the luminance:
+// sky_view_illuminance_lux(out, sky) is its value).
 void portal_sky_view(const Vec3& point, const Vec3& normal, const RayCaster& rays,
                      const SkySampling& settings, const std::vector<PortalOpening>& portals,
                      SkyCounters& counters, std::vector<SkyViewPiece>& out);
+// Casts a kept view's rays again after a change of geometry that left the portals as they were:
+// each piece's blocked flag as portal_sky_view would set it now.
+void retrace_sky_view(const Vec3& point, const RayCaster& rays, const SkySampling& settings,
+                      std::vector<SkyViewPiece>& view, SkyCounters& counters);
 
 // E = E_dn cos i × the visible fraction of the solar disc × the transmittance of every portal
 // the sun's rays cross (0 without a sun, or facing away from it).

@@ -6,7 +6,10 @@
 namespace imrad {
 namespace {
 
-constexpr double kQuantum = 65535.0;
+constexpr double kQuantum = 32767.0;  // 15 bits per coordinate
+constexpr std::uint32_t kCoordinateMask = 0x7FFFU;
+constexpr std::uint32_t kGroundBit = 1U << 30U;
+constexpr std::uint32_t kBlockedBit = 1U << 31U;
 
 // Octahedral map of the unit sphere onto [-1, 1]² (Meyer et al. 2010, "On floating-point
 // normal vectors"): quantisation error is nearly uniform over directions.
@@ -44,21 +47,32 @@ double dequantise(std::uint32_t q) {
 SkyViewPiece make_sky_view_piece(const Vec3& unit_direction, double weight_sr, bool ground) {
   const Vec2 p = to_octahedron(unit_direction);
   SkyViewPiece piece;
-  piece.direction = quantise(p.x()) << 16U | quantise(p.y());
-  piece.weight_sr = static_cast<float>(ground ? -weight_sr : weight_sr);
+  piece.code = quantise(p.x()) << 15U | quantise(p.y()) | (ground ? kGroundBit : 0U);
+  piece.weight_sr = static_cast<float>(weight_sr);
   return piece;
 }
 
 Vec3 sky_view_direction(const SkyViewPiece& piece) {
-  return from_octahedron(
-      Vec2(dequantise(piece.direction >> 16U), dequantise(piece.direction & 0xFFFFU)));
+  return from_octahedron(Vec2(dequantise(piece.code >> 15U & kCoordinateMask),
+                              dequantise(piece.code & kCoordinateMask)));
+}
+
+bool sky_view_ground(const SkyViewPiece& piece) {
+  return (piece.code & kGroundBit) != 0U;
+}
+bool sky_view_blocked(const SkyViewPiece& piece) {
+  return (piece.code & kBlockedBit) != 0U;
+}
+void set_sky_view_blocked(SkyViewPiece& piece, bool blocked) {
+  piece.code = blocked ? piece.code | kBlockedBit : piece.code & ~kBlockedBit;
 }
 
 double sky_view_illuminance_lux(std::span<const SkyViewPiece> pieces, const SkyModel& sky) {
   double sky_sum = 0.0, ground_sr = 0.0;
   for (const SkyViewPiece& piece : pieces) {
-    if (piece.weight_sr < 0.0f) {
-      ground_sr -= static_cast<double>(piece.weight_sr);
+    if (sky_view_blocked(piece)) continue;
+    if (sky_view_ground(piece)) {
+      ground_sr += static_cast<double>(piece.weight_sr);
     } else {
       // relative_luminance treats a direction quantised just below the horizon as on it.
       sky_sum +=

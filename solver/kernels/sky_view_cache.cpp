@@ -68,6 +68,19 @@ void SkyViewCache::erase_if(int surface, const std::function<bool(const Key&)>& 
   });
 }
 
+void SkyViewCache::for_each(
+    int surface, const std::function<void(const Key&, std::vector<SkyViewPiece>&)>& edit) {
+  Shard* shard = nullptr;
+  {
+    const std::lock_guard lock(shards_mutex_);
+    const auto it = shards_.find(surface);
+    if (it == shards_.end()) return;
+    shard = it->second.get();
+  }
+  const std::lock_guard shard_lock(shard->mutex);
+  for (auto& [key, pieces] : shard->views) edit(key, pieces);
+}
+
 void SkyViewCache::clear() {
   const std::lock_guard lock(shards_mutex_);
   shards_.clear();

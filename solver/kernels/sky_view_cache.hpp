@@ -52,6 +52,9 @@ class SkyViewCache {
   // Drops a surface's views, or those of its points `drop` accepts.
   void erase(int surface);
   void erase_if(int surface, const std::function<bool(const Key&)>& drop);
+  // Calls `edit` on each of a surface's views, under the shard's lock.
+  void for_each(int surface,
+                const std::function<void(const Key&, std::vector<SkyViewPiece>&)>& edit);
   void clear();
 
   // For saving and restoring a state (io/state), and statistics: these read the shards without

@@ -169,6 +169,20 @@ SolverState::SolverState(const Scene& scene, const SolverSettings& settings)
   for (const InputSurface& s : scene.surfaces) stats_.convex_pieces += static_cast<int>(s.convex_pieces.size());
 }
 
+SkySampling SolverState::sky_sampling() const {
+  SkySampling s;
+  s.ray_epsilon_m = visibility_.ray_epsilon_m;
+  s.ray_far_m = 100.0 * scene_diameter_m_;
+  return s;
+}
+
+SunSampling SolverState::sun_sampling() const {
+  SunSampling s;
+  s.ray_epsilon_m = visibility_.ray_epsilon_m;
+  s.ray_far_m = 100.0 * scene_diameter_m_;
+  return s;
+}
+
 void SolverState::set_keep_sky_views(bool keep) {
   if (!keep) sky_views_.reset();
   else if (!sky_views_) sky_views_ = std::make_unique<SkyViewCache>();
@@ -366,10 +380,8 @@ EmitterSet SolverState::emitter_set(int l, bool with_reflection) const {
     set.natural.sky = &*sky_;
     set.natural.portals = &portals_;
     set.natural.sky_views = sky_views_.get();
-    set.natural.sky_sampling.ray_epsilon_m = visibility_.ray_epsilon_m;
-    set.natural.sky_sampling.ray_far_m = 100.0 * scene_diameter_m_;
-    set.natural.sun_sampling.ray_epsilon_m = visibility_.ray_epsilon_m;
-    set.natural.sun_sampling.ray_far_m = 100.0 * scene_diameter_m_;
+    set.natural.sky_sampling = sky_sampling();
+    set.natural.sun_sampling = sun_sampling();
   }
   std::vector<std::shared_ptr<const EmitterSurfaceTree>> trees(layer.surfaces.size());
   tbb::parallel_for(std::size_t{0}, layer.surfaces.size(), [&](std::size_t k) {

@@ -108,6 +108,9 @@ class SolverState {
   // Receivers' views of the sky through the portals, kept for changes of sky and sun (null:
   // not kept, set_keep_sky_views(false), for a solve nothing will change).
   SkyViewCache* sky_views() const { return sky_views_.get(); }
+  // How the sky and the sun are sampled in this scene (ray offsets and reach).
+  SkySampling sky_sampling() const;
+  SunSampling sun_sampling() const;
   void set_keep_sky_views(bool keep);
   // The sky as it stands after the changes so far (the scene's, initially).
   const std::optional<SkySpec>& sky_spec() const { return sky_spec_; }

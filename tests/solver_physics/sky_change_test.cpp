@@ -1,7 +1,7 @@
 // Changes of sky and sun on a daylit room against from-scratch solves (issue 6: within 1% RMS),
 // and the kept sky views (solver/kernels/sky_view_cache.hpp) against none: with them a new sky
-// gives the same meshes without casting the portals' rays again, and a geometry change drops
-// exactly the views it can alter.
+// gives the same meshes without casting the portals' rays again, and a geometry change casts
+// again the rays of the views it can alter.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -175,24 +175,43 @@ TEST(SkyChanges, KeptSkyViewsGiveTheSameSkyWithoutThePortalsRays) {
   EXPECT_LT(kept_rays, 0.25 * none_rays);
 }
 
-TEST(SkyChanges, AGeometryChangeDropsTheSkyViewsItCanAlter) {
+TEST(SkyChanges, AGeometryChangeRetracesTheSkyViewsItCanAlter) {
   Pair p;
   const SkyViewCache& views = *p.kept.sky_views();
-  std::vector<std::pair<int, SkyViewCache::Key>> before;
+  struct Seen {
+    int surface;
+    SkyViewCache::Key key;
+    std::vector<SkyViewPiece> pieces;
+  };
+  std::vector<Seen> before;
   for (int s : views.surfaces())
-    for (const auto& entry : *views.views(s)) before.emplace_back(s, entry.first);
+    for (const auto& [key, pieces] : *views.views(s)) before.push_back({s, key, pieces});
   for (SolverState* s : {&p.kept, &p.none}) apply_change(*s, table_move(), ShootingOptions{});
-  std::size_t kept = 0;
-  for (const auto& [s, key] : before)
-    kept += views.views(s) != nullptr && views.views(s)->count(key) ? 1 : 0;
-  std::cout << "[ measured ] the move kept " << kept << " of " << before.size() << " sky views\n";
-  // Some views are dropped (the table's, the floor's near it), not all (most of the walls').
-  EXPECT_LT(kept, before.size());
-  EXPECT_GT(kept, before.size() / 4);
+  std::size_t kept = 0, of_live_surfaces = 0, retraced = 0;
+  for (const Seen& b : before) {
+    of_live_surfaces += p.kept.receivers()[static_cast<std::size_t>(b.surface)].removed ? 0 : 1;
+    const auto* v = views.views(b.surface);
+    const auto it = v != nullptr ? v->find(b.key) : SkyViewCache::Views::const_iterator{};
+    if (v == nullptr || it == v->end()) continue;
+    ++kept;
+    bool same = it->second.size() == b.pieces.size();
+    for (std::size_t i = 0; same && i < b.pieces.size(); ++i)
+      same = it->second[i].code == b.pieces[i].code;
+    retraced += same ? 0 : 1;
+  }
+  std::cout << "[ measured ] the move kept " << kept << " of " << before.size() << " sky views, "
+            << retraced << " of them with rays the table now blocks or frees\n";
+  // The views of the table's old surfaces go; every other is kept, and those the table's
+  // shadow moved over have other rays blocked.
+  EXPECT_EQ(kept, of_live_surfaces);
+  EXPECT_LT(of_live_surfaces, before.size());
+  EXPECT_GT(retraced, 0u);
+  EXPECT_LT(retraced, kept / 2);
   ShootingOptions correct_only;
   correct_only.propagate_changes = false;
   for (SolverState* s : {&p.kept, &p.none}) apply_change(*s, sun_change(12.0, 150.0), correct_only);
-  // A view the move altered and that were kept would differ here from a fresh evaluation.
+  // A view the move altered, kept without its rays cast again, would differ here from a fresh
+  // evaluation.
   EXPECT_LT(sky_mesh_difference(p.kept, p.none), 1e-12);
 }
 

@@ -5,7 +5,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <iostream>
 #include <random>
 
 #include "solver/kernels/polygon_form_factor.hpp"
@@ -59,12 +61,19 @@ TEST(SkyView, PiecesKeepDirectionsWithinTheirQuantumAndTheHorizon) {
     const bool ground = d.z() < 0.0;
     const SkyViewPiece p = make_sky_view_piece(d, 0.25, ground);
     worst_rad = std::max(worst_rad, std::acos(std::clamp(sky_view_direction(p).dot(d), -1.0, 1.0)));
-    EXPECT_EQ(p.weight_sr < 0.0f, ground);
-    EXPECT_FLOAT_EQ(std::abs(p.weight_sr), 0.25f);
+    EXPECT_EQ(sky_view_ground(p), ground);
+    EXPECT_FALSE(sky_view_blocked(p));
+    EXPECT_FLOAT_EQ(p.weight_sr, 0.25f);
+    SkyViewPiece q = p;
+    set_sky_view_blocked(q, true);
+    EXPECT_TRUE(sky_view_blocked(q));
+    EXPECT_EQ(sky_view_ground(q), ground);
+    EXPECT_EQ(sky_view_direction(q), sky_view_direction(p));
   }
-  // 2 × 16 bits over the octahedron's [-1, 1]²: half a cell's diagonal is 2.2e-5, up to ~3×
-  // that in angle where the map stretches most; measured 6.1e-5 rad (a piece spans ~0.03 rad).
-  EXPECT_LT(worst_rad, 8e-5);
+  // 2 × 15 bits over the octahedron's [-1, 1]²: half a cell's diagonal is 4.3e-5, up to ~3×
+  // that in angle where the map stretches most (a piece spans ~0.03 rad).
+  std::cout << "[ measured ] worst direction error " << worst_rad << " rad\n";
+  EXPECT_LT(worst_rad, 1.6e-4);
 }
 
 TEST(SkyView, GroundPiecesTakeTheGroundsLuminanceAtAnyDirection) {
@@ -75,9 +84,13 @@ TEST(SkyView, GroundPiecesTakeTheGroundsLuminanceAtAnyDirection) {
   EXPECT_DOUBLE_EQ(sky_view_illuminance_lux(ground, sky), 0.5 * sky.ground_luminance_cd_m2());
   const Vec3 horizon(0, -1, 0);
   const std::vector<SkyViewPiece> low_sky{make_sky_view_piece(horizon, 0.5, false)};
-  // Within the direction's quantum (8e-5 rad) times the indicatrix's gradient there (~2/rad).
+  // Within the direction's quantum (1.6e-4 rad) times the indicatrix's gradient there (~2/rad).
   EXPECT_NEAR(sky_view_illuminance_lux(low_sky, sky), 0.5 * sky.luminance_cd_m2(horizon),
-              2e-4 * 0.5 * sky.luminance_cd_m2(horizon));
+              4e-4 * 0.5 * sky.luminance_cd_m2(horizon));
+  // A blocked piece gives nothing.
+  std::vector<SkyViewPiece> blocked = low_sky;
+  set_sky_view_blocked(blocked[0], true);
+  EXPECT_EQ(sky_view_illuminance_lux(blocked, sky), 0.0);
 }
 
 TEST(SkyView, AViewRecordedUnderOneSkyGivesAnotherSkyExactly) {
@@ -104,11 +117,28 @@ TEST(SkyView, AViewRecordedUnderOneSkyGivesAnotherSkyExactly) {
               sky_illuminance_lux(p, n, before, *caster, settings, portals, fresh));
     EXPECT_NE(sky_view_illuminance_lux(view, after), sky_view_illuminance_lux(view, before));
   }
-  // The post outside blocks part of the floor's view: its pieces are not kept.
+  // The post outside blocks part of the floor's view: its pieces are kept, flagged; casting
+  // their rays again without the post unblocks them, and gives what a fresh view gives.
   SkyCounters counters;
   std::vector<SkyViewPiece> view;
   portal_sky_view(points[0].first, points[0].second, *caster, settings, portals, counters, view);
-  EXPECT_LT(view.size(), counters.portal_pieces);
+  const auto blocked = [](const std::vector<SkyViewPiece>& v) {
+    return std::count_if(v.begin(), v.end(),
+                         [](const SkyViewPiece& p) { return sky_view_blocked(p); });
+  };
+  EXPECT_GT(blocked(view), 0);
+  std::vector<Polygon> without_post = room();
+  without_post.pop_back();
+  const auto open = make_embree_ray_caster(without_post);
+  retrace_sky_view(points[0].first, *open, settings, view, counters);
+  EXPECT_EQ(blocked(view), 0);
+  std::vector<SkyViewPiece> fresh;
+  portal_sky_view(points[0].first, points[0].second, *open, settings, portals, counters, fresh);
+  ASSERT_EQ(view.size(), fresh.size());
+  for (std::size_t i = 0; i < view.size(); ++i) {
+    EXPECT_EQ(view[i].code, fresh[i].code);
+    EXPECT_EQ(view[i].weight_sr, fresh[i].weight_sr);
+  }
 }
 
 TEST(SkyView, AnUnblockedViewUnderAUniformSkyIsTheWindowsFormFactor) {
