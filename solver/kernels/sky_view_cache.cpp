@@ -56,18 +56,6 @@ void SkyViewCache::erase(int surface) {
   shards_.erase(it);
 }
 
-void SkyViewCache::erase_if(int surface, const std::function<bool(const Key&)>& drop) {
-  const std::lock_guard lock(shards_mutex_);
-  const auto it = shards_.find(surface);
-  if (it == shards_.end()) return;
-  const std::lock_guard shard_lock(it->second->mutex);
-  std::erase_if(it->second->views, [&](const auto& entry) {
-    if (!drop(entry.first)) return false;
-    pieces_ -= entry.second.size();
-    return true;
-  });
-}
-
 void SkyViewCache::for_each(
     int surface, const std::function<void(const Key&, std::vector<SkyViewPiece>&)>& edit) {
   Shard* shard = nullptr;
@@ -114,13 +102,11 @@ std::size_t SkyViewCache::piece_count() const {
 }
 
 std::size_t SkyViewCache::memory_bytes() const {
-  const std::lock_guard lock(shards_mutex_);
-  std::size_t bytes = 0;
-  for (const auto& [surface, shard] : shards_)
-    for (const auto& [key, pieces] : shard->views)
-      bytes += sizeof(Key) + sizeof(pieces) + 2 * sizeof(void*) +
-               pieces.capacity() * sizeof(SkyViewPiece);
-  return bytes;
+  // The pieces, and per view its key, its vector and the hash node's links (estimated, from the
+  // counts: stats ask every iteration, and walking every view would cost more than the rest).
+  constexpr std::size_t per_view =
+      sizeof(Key) + sizeof(std::vector<SkyViewPiece>) + 2 * sizeof(void*);
+  return piece_count() * sizeof(SkyViewPiece) + view_count() * per_view;
 }
 
 }  // namespace imrad

@@ -1,8 +1,8 @@
 #pragma once
 // Sky views (sky_view.hpp) kept per receiver surface and point, so that a change of sky or sun
 // sums the new luminance over what each point saw instead of splitting the portals and casting
-// their rays again. A view is geometry only: it stays valid until a surface between the point
-// and the openings, or an opening, changes (the dynamic changes drop those).
+// their rays again. A view is geometry only: its rays are cast again when a surface between the
+// point and the openings changes, and it is dropped when an opening does (change_ops.cpp).
 #include <atomic>
 #include <cstddef>
 #include <cstdint>
@@ -49,9 +49,8 @@ class SkyViewCache {
   // null when it would pass the budget (or the point has one already).
   const std::vector<SkyViewPiece>* record(Shard& shard, const Key& key,
                                           std::vector<SkyViewPiece> pieces);
-  // Drops a surface's views, or those of its points `drop` accepts.
+  // Drops a surface's views.
   void erase(int surface);
-  void erase_if(int surface, const std::function<bool(const Key&)>& drop);
   // Calls `edit` on each of a surface's views, under the shard's lock.
   void for_each(int surface,
                 const std::function<void(const Key&, std::vector<SkyViewPiece>&)>& edit);

@@ -181,13 +181,12 @@ TEST(SkyViewCache, KeepsViewsPerSurfaceAndDropsThemOnRequest) {
   EXPECT_EQ(cache.piece_count(), 24u);
   EXPECT_EQ(cache.surfaces(), (std::vector<int>{3, 5}));
   EXPECT_GE(cache.memory_bytes(), 24 * sizeof(SkyViewPiece));
-  cache.erase_if(3, [](const SkyViewCache::Key& k) { return k.point.x() >= 4.0; });
-  EXPECT_EQ(cache.views(3)->size(), 4u);
-  EXPECT_EQ(cache.views(3)->count(SkyViewCache::Key{Vec3(3, 0, 0), n}), 1u);
   cache.erase(5);
   EXPECT_EQ(cache.views(5), nullptr);
-  EXPECT_EQ(cache.view_count(), 4u);
-  EXPECT_EQ(cache.piece_count(), 8u);
+  EXPECT_EQ(cache.views(3)->size(), 10u);
+  EXPECT_EQ(cache.views(3)->count(SkyViewCache::Key{Vec3(3, 0, 0), n}), 1u);
+  EXPECT_EQ(cache.view_count(), 10u);
+  EXPECT_EQ(cache.piece_count(), 20u);
   cache.clear();
   EXPECT_EQ(cache.view_count(), 0u);
   EXPECT_EQ(cache.piece_count(), 0u);
@@ -202,9 +201,11 @@ TEST(SkyViewCache, KeepsNoViewPastItsBudget) {
   EXPECT_EQ(cache.record(shard, SkyViewCache::Key{Vec3(2, 0, 0), Vec3::UnitZ()}, two), nullptr);
   EXPECT_EQ(cache.piece_count(), 4u);
   // Room again once views are dropped.
-  cache.erase_if(0, [](const SkyViewCache::Key& k) { return k.point.x() == 0.0; });
-  EXPECT_NE(cache.record(shard, SkyViewCache::Key{Vec3(2, 0, 0), Vec3::UnitZ()}, two), nullptr);
-  EXPECT_EQ(cache.view_count(), 2u);
+  cache.erase(0);
+  SkyViewCache::Shard& again = cache.shard(0);
+  EXPECT_NE(cache.record(again, SkyViewCache::Key{Vec3(2, 0, 0), Vec3::UnitZ()}, two), nullptr);
+  EXPECT_EQ(cache.view_count(), 1u);
+  EXPECT_EQ(cache.piece_count(), 2u);
 }
 
 }  // namespace
