@@ -165,6 +165,8 @@ void write_layer(StateWriter& out, const LayerRecord& layer) {
   out.i32(layer.shots);
   out.f64(layer.last_threshold);
   out.f64(layer.sent_flux_lm);
+  out.f64(layer.raw_received_lm);
+  out.f64(layer.received_lm);
   out.boolean(layer.reflects);
   out.u8(static_cast<std::uint8_t>(layer.natural));
 }
@@ -204,6 +206,8 @@ LayerRecord read_layer(StateReader& in, std::size_t surfaces, int bands) {
   layer.shots = in.i32();
   layer.last_threshold = in.f64();
   layer.sent_flux_lm = in.f64();
+  layer.raw_received_lm = in.f64();
+  layer.received_lm = in.f64();
   layer.reflects = in.boolean();
   const std::uint8_t natural = in.u8();
   if (natural > 2) in.corrupt(fmt::format("natural light part {}", natural));

@@ -62,11 +62,10 @@ bool has_portal(const SolverState& state, std::span<const int> surfaces) {
   return false;
 }
 
-// A geometry change's correction for layer l (§3.3): with shaft re-shoots, a layer of direct
-// light only (luminaires, sky, sun, non-reflecting luminous surfaces) recomputes IM(l,R) only where the object
-// (`object`: boxes of its surfaces where it was and where it is) can cut R's view of l's
-// emitters, patch by patch, and on the `added` surfaces; otherwise, as the paper does, l
-// re-shoots whole. Returns the meshes recomputed (in part or whole).
+// A geometry change's correction for layer l (§3.3, which re-shoots l whole): with shaft
+// re-shoots, IM(l,R) is recomputed only where the object (`object`: boxes of its surfaces
+// where it was and where it is) can cut R's view of l's emitters, patch by patch, and on the
+// `added` surfaces. Returns the meshes recomputed (in part or whole).
 int reshoot_around(SolverState& state, int l, std::span<const Box3> object, std::span<const int> added,
                    bool portals_change, const ShootingOptions& options) {
   if (!options.shaft_reshoots) return reshoot(state, l);
@@ -74,10 +73,10 @@ int reshoot_around(SolverState& state, int l, std::span<const Box3> object, std:
   // receivers that see no opening); a layer with sources not shot yet (a luminous surface
   // added to it) shoots them whole.
   if (portals_change || !state.layer(l).sources_shot) return reshoot(state, l);
-  // Layers that reflect re-shoot whole: limited to the flagged receivers (from what they sent
-  // at their latest shot) they came out 0.5% dark against scratch after remove and add in the
-  // office (measured; the cause is not found), against 0.08% whole.
-  if (state.layer(l).reflects) return reshoot(state, l);
+  // A layer that reflects re-shoots in part what it sent at its latest shot, at its meshes'
+  // scale (kernel_scale()); the light it gains or loses since (the object's share of it
+  // among others) is its residue, shot by propagation. Without a known scale, whole.
+  if (state.layer(l).reflects && state.layer(l).kernel_scale() == 0.0) return reshoot(state, l);
   const ShadowShafts shafts(state, l, object);
   std::vector<char> flagged = shafts.receivers();
   for (int s : added) flagged[static_cast<std::size_t>(s)] = 1;

@@ -110,4 +110,16 @@ EmitterSurfaceTree build_emitter_delta_tree(int surface_id, const Vec3& normal,
                     part);
 }
 
+void scale_exitance(EmitterSurfaceTree& tree, double factor) {
+  for (EmitterTreeNode& n : tree.nodes) {
+    for (double& v : n.exitance_bands) v *= factor;
+    for (double& v : n.vertex_exitance_bands) v *= factor;
+    n.exitance_lm_m2 *= factor;
+    n.abs_exitance_lm_m2 *= std::abs(factor);
+  }
+  for (double& v : tree.flux_bands) v *= factor;
+  tree.flux_lm *= factor;
+  tree.abs_flux_lm *= std::abs(factor);
+}
+
 }  // namespace imrad

@@ -46,6 +46,9 @@ EmitterSurfaceTree build_emitter_tree(int surface_id, const Vec3& normal,
                                       const std::vector<double>& emitted_exitance,
                                       const std::vector<double>& weights);
 
+// Multiplies every exitance and flux of the tree by `factor`.
+void scale_exitance(EmitterSurfaceTree& tree, double factor);
+
 // What the surface sends more (or less) than at its layer's latest shot: M = ρ Σ (IM − RM)
 // over the layers, RM(·,S) being what S had when its layer last shot (a delta shot); or its
 // positive or negative part (vertex values clamped: the parts add up to the whole exactly).

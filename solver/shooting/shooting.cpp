@@ -94,42 +94,56 @@ void update_residues_after_shot(SolverState& state, int l) {
   });
 }
 
-// Rescales a reflected shot's meshes so that what the receivers got is what the layer sent
-// minus what escaped (EnergyConservation). A delta shot's quantities are signed: its sent
+// What the receivers got of a shot (photometric lm, signed).
+double outcomes_flux_lm(const SolverState& state, const std::vector<ReceiverOutcome>& outcomes) {
+  const std::vector<double> ones(static_cast<std::size_t>(state.bands()), 1.0);
+  double received = 0.0;
+  for (const ReceiverOutcome& out : outcomes)
+    if (out.mesh) received += weighted_flux_lm(*out.mesh, ones, state.photopic_weights());
+  return received;
+}
+
+// The factor that makes what the receivers got (`received_lm`) what the layer sent minus what
+// escaped (EnergyConservation); 1 when refused. A delta shot's quantities are signed: its sent
 // flux must not be a near-cancellation (a sun patch gone here, come there), where the ratio
 // means nothing.
-void conserve_energy(SolverState& state, const EmitterSet& sources, double sent_lm,
-                     const EnergyConservation& conservation, std::vector<ReceiverOutcome>& outcomes) {
+double balance_factor(SolverState& state, const EmitterSet& sources, double sent_lm, double received_lm,
+                      const EnergyConservation& conservation) {
   Stats& stats = state.stats();
-  const auto& weights = state.photopic_weights();
   std::vector<EscapeEstimate> escapes(sources.surfaces.size());
   tbb::parallel_for(std::size_t{0}, sources.surfaces.size(), [&](std::size_t k) {
     escapes[k] = estimate_escape(*sources.surfaces[k], state.rays(), state.visibility().ray_epsilon_m,
                                  100.0 * state.scene_diameter_m(), conservation.rays_per_leaf);
   });
-  double escaped = 0.0, received = 0.0, sent_abs = 0.0;
+  double escaped = 0.0, sent_abs = 0.0;
   for (const EscapeEstimate& e : escapes) {
     escaped += e.escaped_lm;
     stats.rays_cast += e.rays;
   }
   for (const auto& t : sources.surfaces) sent_abs += t->abs_flux_lm;
-  const std::vector<double> ones(static_cast<std::size_t>(state.bands()), 1.0);
-  for (const ReceiverOutcome& out : outcomes)
-    if (out.mesh) received += weighted_flux_lm(*out.mesh, ones, weights);
   auto& energy = stats.energy_lm;
-  if (std::abs(sent_lm) < 0.5 * sent_abs || received * sent_lm <= 0.0) {
+  if (std::abs(sent_lm) < 0.5 * sent_abs || received_lm * sent_lm <= 0.0) {
     energy["renormalisations_refused"] += 1.0;
-    return;
+    return 1.0;
   }
-  const double factor = (sent_lm - escaped) / received;
-  if (std::abs(factor - 1.0) <= conservation.max_correction) {
+  const double factor = (sent_lm - escaped) / received_lm;
+  if (std::abs(factor - 1.0) > conservation.max_correction) {
+    energy["renormalisations_refused"] += 1.0;
+    return 1.0;
+  }
+  energy["renormalisation_max_percent"] =
+      std::max(energy["renormalisation_max_percent"], 100.0 * std::abs(factor - 1.0));
+  return factor;
+}
+
+// Rescales a reflected shot's meshes by balance_factor. Returns the factor applied.
+double conserve_energy(SolverState& state, const EmitterSet& sources, double sent_lm, double received_lm,
+                       const EnergyConservation& conservation, std::vector<ReceiverOutcome>& outcomes) {
+  const double factor = balance_factor(state, sources, sent_lm, received_lm, conservation);
+  if (factor != 1.0)
     for (ReceiverOutcome& out : outcomes)
       if (out.mesh) out.mesh->scale(std::vector<double>(static_cast<std::size_t>(state.bands()), factor));
-    energy["renormalisation_max_percent"] =
-        std::max(energy["renormalisation_max_percent"], 100.0 * std::abs(factor - 1.0));
-  } else {
-    energy["renormalisations_refused"] += 1.0;
-  }
+  return factor;
 }
 
 // Whether a shot of these sources is direct light (not rescaled by EnergyConservation).
@@ -201,8 +215,12 @@ double shoot_layer(SolverState& state, int l, double threshold,
 
   const auto& receivers = state.receivers();
   std::vector<ReceiverOutcome> outcomes = build_meshes(state, sources, threshold);
+  const double raw_lm = outcomes_flux_lm(state, outcomes);
+  double factor = 1.0;
   if (conservation.enabled && !direct_light(sources) && sent_lm > 0.0)
-    conserve_energy(state, sources, sent_lm, conservation, outcomes);
+    factor = conserve_energy(state, sources, sent_lm, raw_lm, conservation, outcomes);
+  layer.raw_received_lm = raw_lm;
+  layer.received_lm = factor * raw_lm;
   for (std::size_t i = 0; i < receivers.size(); ++i)
     state.set_mesh(l, receivers[i].surface_id, std::move(outcomes[i].mesh));
   update_residues_after_shot(state, l);
@@ -252,11 +270,15 @@ double shoot_layer_delta(SolverState& state, int l, double threshold, const Ener
     double part_lm = 0.0;
     for (const auto& t : part.surfaces) part_lm += t->flux_lm;
     std::vector<ReceiverOutcome> outcomes = build_meshes(state, part, threshold, floors);
+    const double raw_lm = outcomes_flux_lm(state, outcomes);
+    double factor = 1.0;
     if (conservation.enabled && part_lm != 0.0) {
       EnergyConservation delta_conservation = conservation;
       delta_conservation.max_correction = conservation.max_delta_correction;
-      conserve_energy(state, part, part_lm, delta_conservation, outcomes);
+      factor = conserve_energy(state, part, part_lm, raw_lm, delta_conservation, outcomes);
     }
+    layer.raw_received_lm += raw_lm;
+    layer.received_lm += factor * raw_lm;
     tbb::parallel_for(std::size_t{0}, receivers.size(), [&](std::size_t i) {
       if (!outcomes[i].mesh) return;
       const InteractionMesh* base = sums[i] ? sums[i].get() : state.mesh(l, receivers[i].surface_id);
@@ -274,13 +296,25 @@ double shoot_layer_delta(SolverState& state, int l, double threshold, const Ener
 }
 
 double reshoot_receivers(SolverState& state, int l, const std::vector<char>& flagged,
-                         const std::function<bool(std::size_t receiver, const Polygon&)>& unchanged) {
+                         const std::function<bool(std::size_t receiver, const Polygon&)>& unchanged,
+                         const EnergyConservation& conservation) {
   const auto start = Clock::now();
   LayerRecord& layer = state.layer(l);
-  // A layer that does not reflect sends what it sent at its latest shot.
-  const EmitterSet sources = state.emitter_set(l, true);
+  // What the layer sent at its latest shot, at the scale EnergyConservation gave its meshes:
+  // the patches recomputed and those kept are of one shot.
+  // Direct light is never rescaled (a layer with sources as well as reflecting surfaces keeps
+  // its sources' scale).
+  const EmitterSet last_shot = state.last_shot_emitter_set(l);
+  const double scale = direct_light(last_shot) ? 1.0 : layer.kernel_scale();
+  if (scale == 0.0) throw std::logic_error("reshoot_receivers: the scale of the layer's meshes is unknown");
+  EmitterSet sources = last_shot;
+  if (scale != 1.0)
+    for (auto& t : sources.surfaces) {
+      auto scaled = std::make_shared<EmitterSurfaceTree>(*t);
+      scale_exitance(*scaled, scale);
+      t = std::move(scaled);
+    }
   const auto& receivers = state.receivers();
-  if (layer.reflects) throw std::logic_error("reshoot_receivers: a layer that reflects re-shoots whole");
   const Rebuild rebuild{l, unchanged};
   // At the final threshold, as a whole re-shoot of a change is.
   std::vector<ReceiverOutcome> outcomes =
@@ -290,9 +324,29 @@ double reshoot_receivers(SolverState& state, int l, const std::vector<char>& fla
     if (!flagged[i]) continue;
     const ReceiverSurface& r = receivers[i];
     state.set_mesh(l, r.surface_id, std::move(outcomes[i].mesh));
+  }
+  // Reflected light: what the receivers got, kept and recomputed, is balanced again against
+  // what was sent and what escapes now, as a whole shot is (the kernels' loss depends on the
+  // geometry: measured, a whole re-shoot of the office's walls after the table went rescaled
+  // by 1.028 where their meshes had 1.019); every IM(l,·) takes the factor.
+  double factor = 1.0;
+  if (conservation.enabled && !direct_light(last_shot)) {
+    double sent_lm = 0.0;
+    for (const auto& t : last_shot.surfaces) sent_lm += t->flux_lm;
+    if (sent_lm > 0.0) factor = balance_factor(state, last_shot, sent_lm, received_flux_lm(state, l), conservation);
+  }
+  if (factor != 1.0) {
+    for (const ReceiverSurface& r : receivers)
+      if (InteractionMesh* m = state.mesh_for_update(l, r.surface_id))
+        m->scale(std::vector<double>(static_cast<std::size_t>(state.bands()), factor));
+    layer.received_lm *= factor;
+  }
+  tbb::parallel_for(std::size_t{0}, receivers.size(), [&](std::size_t i) {
+    if (!flagged[i] && factor == 1.0) return;
+    const ReceiverSurface& r = receivers[i];
     state.set_residue(l, r.surface_id,
                       residual_flux(state.mesh(l, r.surface_id), state.residual_mesh(l, r.surface_id), r, weights).absolute_lm);
-  }
+  });
   if (layer.natural != NaturalLight::Part::none) {
     layer.source_flux_lm = received_flux_lm(state, l);
     layer.sent_flux_lm = layer.source_flux_lm;

@@ -85,15 +85,18 @@ double shoot_layer_delta(SolverState& state, int l, double threshold,
                          const EnergyConservation& conservation = {});
 
 // Dynamic changes of geometry (paper §3.3, narrowed to the receivers a shaft test flags):
-// IM(l,R) is recomputed where `flagged[R]` (indexed like receivers()), at the final threshold;
-// res(l,R) is updated there. For layers of direct light only (l must not reflect: throws
-// std::logic_error), whose light does not depend on the meshes, so the meshes left alone and
-// the recomputed ones are of one shot. RM is untouched: l has not shot again. With
-// `unchanged` (receiver index, patch polygon: whether the change cannot alter the light
-// there), the old IM(l,R) keeps those patches (rebuild_interaction_mesh). Returns the wall
-// time.
+// IM(l,R) is recomputed where `flagged[R]` (indexed like receivers()), at the final threshold,
+// from what l sent at its latest shot (its luminaires, natural light, and ρ Σ RM(·,S) + M on
+// its surfaces) at the scale EnergyConservation gave its meshes (LayerRecord::kernel_scale(),
+// which must be known: throws std::logic_error), so the meshes left alone and the recomputed
+// ones are of one shot; res(l,R) is updated there. RM is untouched: l has not shot again, and
+// what l's surfaces gained or lost since is their residue. With `unchanged` (receiver index,
+// patch polygon: whether the change cannot alter the light there), the old IM(l,R) keeps
+// those patches (rebuild_interaction_mesh). Reflected light is then balanced as a whole shot
+// is (`conservation`), every IM(l,·) rescaled by one factor. Returns the wall time.
 double reshoot_receivers(SolverState& state, int l, const std::vector<char>& flagged,
-                         const std::function<bool(std::size_t receiver, const Polygon&)>& unchanged = {});
+                         const std::function<bool(std::size_t receiver, const Polygon&)>& unchanged = {},
+                         const EnergyConservation& conservation = {});
 
 // Dynamic change "add" (paper §3.3): whether any light of layer `l` reaches one of `surfaces`,
 // on either side (the paper's "layers which effectively view the added object", which

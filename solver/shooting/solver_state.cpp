@@ -345,6 +345,8 @@ void SolverState::remove_layer(int l) {
   layer.luminaires.clear();
   layer.source_flux_lm = 0.0;
   layer.sent_flux_lm = 0.0;
+  layer.raw_received_lm = 0.0;
+  layer.received_lm = 0.0;
   layer.reflects = false;
   rebuild_ray_caster();
 }
@@ -372,6 +374,12 @@ std::vector<const InteractionMesh*> SolverState::incoming_meshes(int surface) co
 }
 
 EmitterSet SolverState::emitter_set(int l, bool with_reflection) const {
+  return emitter_set_from(l, with_reflection, meshes_);
+}
+
+EmitterSet SolverState::last_shot_emitter_set(int l) const { return emitter_set_from(l, true, residual_); }
+
+EmitterSet SolverState::emitter_set_from(int l, bool with_reflection, const MeshGrid& reflected) const {
   const LayerRecord& layer = this->layer(l);
   EmitterSet set;
   for (const LuminaireEmitter& e : layer.luminaires) set.luminaires.push_back(&e);
@@ -387,14 +395,15 @@ EmitterSet SolverState::emitter_set(int l, bool with_reflection) const {
   tbb::parallel_for(std::size_t{0}, layer.surfaces.size(), [&](std::size_t k) {
     const ReceiverSurface& r = receivers_[static_cast<std::size_t>(layer.surfaces[k])];
     if (r.removed) return;
-    if (with_reflection && surface_solution_) {
+    if (with_reflection && surface_solution_ && &reflected == &meshes_) {
       trees[k] = surface_solution_->emitter_tree(r.surface_id);
       return;
     }
     const bool reflecting = with_reflection && r.reflects();
     if (!reflecting && !r.emits()) return;
-    const std::vector<const InteractionMesh*> incoming =
-        reflecting ? incoming_meshes(r.surface_id) : std::vector<const InteractionMesh*>{};
+    std::vector<const InteractionMesh*> incoming;
+    if (reflecting)
+      for (std::size_t e = 0; e < layers_.size(); ++e) incoming.push_back(at(reflected, static_cast<int>(e), r.surface_id).get());
     auto tree = std::make_shared<EmitterSurfaceTree>(build_emitter_tree(
         r.surface_id, r.normal, r.pieces, incoming, r.reflectance, r.exitance_lm_m2, weights_));
     if (tree->flux_lm > 0.0) trees[k] = std::move(tree);

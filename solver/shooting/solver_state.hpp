@@ -41,7 +41,20 @@ struct LayerRecord {
   double last_threshold = 0.0;           // refinement threshold of its latest shot
   double sent_flux_lm = 0.0;             // flux it sent in its latest shot
   bool reflects = false;                 // has a surface with ρ > 0
+  // What IM(l,·) received before and after EnergyConservation rescaled it (photometric lm),
+  // over its latest whole shot and the delta shots since: their ratio is the scale of the
+  // meshes, applied to the patches a partial re-shoot recomputes (kernel_scale()).
+  double raw_received_lm = 0.0;
+  double received_lm = 0.0;
   NaturalLight::Part natural = NaturalLight::Part::none;  // the sky's or the sun's layer
+
+  // received / raw; 1 before any rescaled shot; 0 when unknown (nothing received, or a sum of
+  // deltas of both signs that leaves no meaningful ratio).
+  double kernel_scale() const {
+    if (raw_received_lm == 0.0 && received_lm == 0.0) return 1.0;
+    const double scale = raw_received_lm > 0.0 ? received_lm / raw_received_lm : 0.0;
+    return scale > 0.5 && scale < 2.0 ? scale : 0.0;
+  }
 };
 
 class SolverState {
@@ -73,6 +86,10 @@ class SolverState {
   // exitance ρ E + M from the current meshes. Built in parallel; `with_reflection` false gives
   // the luminous part only (direct light).
   EmitterSet emitter_set(int l, bool with_reflection) const;
+  // What layer `l` sent at its latest shot: its luminaires, natural light and surfaces of
+  // exitance ρ Σ RM(·,S) + M (RM(·,S) holds IM(·,S) as it was then). A receiver's IM(l,R)
+  // recomputed from it is of the same shot as the IM(l,·) left alone.
+  EmitterSet last_shot_emitter_set(int l) const;
   // What layer `l` sends more (or less) than at its latest shot: emitter trees of exitance
   // ρ Σ (IM − RM) on its surfaces, signed; no luminaires, no natural light (a delta shot).
   EmitterSet delta_emitter_set(int l, DeltaPart part = DeltaPart::whole) const;
@@ -158,6 +175,7 @@ class SolverState {
   static const std::unique_ptr<InteractionMesh>& at(const MeshGrid& g, int l, int s) {
     return g[static_cast<std::size_t>(l)][static_cast<std::size_t>(s)];
   }
+  EmitterSet emitter_set_from(int l, bool with_reflection, const MeshGrid& reflected) const;
   std::size_t idx(int l, int s) const {
     return static_cast<std::size_t>(l) * receivers_.size() + static_cast<std::size_t>(s);
   }

@@ -95,6 +95,8 @@ void expect_same_state(const SolverState& a, const SolverState& b) {
     EXPECT_EQ(x.shots, y.shots);
     EXPECT_TRUE(same_bits(x.last_threshold, y.last_threshold));
     EXPECT_TRUE(same_bits(x.sent_flux_lm, y.sent_flux_lm));
+    EXPECT_TRUE(same_bits(x.raw_received_lm, y.raw_received_lm));
+    EXPECT_TRUE(same_bits(x.received_lm, y.received_lm));
     EXPECT_EQ(x.reflects, y.reflects);
     EXPECT_EQ(x.natural, y.natural);
     ASSERT_EQ(x.luminaires.size(), y.luminaires.size());
@@ -183,6 +185,10 @@ class StateFileTest : public ::testing::Test {
 
 TEST_F(StateFileTest, RoundTripIsExact) {
   ASSERT_GT(state_->stats().iterations, 3);  // reflections were shot: RM and residues are not empty
+  bool rescaled = false;  // a layer whose meshes EnergyConservation rescaled: its scale is kept
+  for (std::size_t l = 0; l < state_->layer_count(); ++l)
+    rescaled = rescaled || state_->layer(static_cast<int>(l)).received_lm != state_->layer(static_cast<int>(l)).raw_received_lm;
+  ASSERT_TRUE(rescaled);
   const auto file = dir_.path() / "solved.state";
   save_state(file, *state_, options_, {});
   const LoadedState loaded = load_state(file);
@@ -293,10 +299,10 @@ TEST_F(StateFileTest, OtherFormatVersionIsRefused) {
   const auto file = dir_.path() / "v.state";
   save_state(file, *state_, options_, {});
   std::string bytes = read_bytes(file);
-  bytes[8] = 7;  // version, little-endian u32 at byte 8
+  bytes[8] = 6;  // version, little-endian u32 at byte 8: the previous one
   write_text(file, bytes);
   EXPECT_EQ(load_error(file), file.string() +
-                                  ": state format version 7 is not supported (this build reads version " +
+                                  ": state format version 6 is not supported (this build reads version " +
                                   std::to_string(kStateFormatVersion) + "); "
                                   "solve the scene again with this build");
 }

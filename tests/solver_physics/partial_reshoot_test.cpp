@@ -1,0 +1,110 @@
+// A layer that reflects re-shoots in part after a geometry change (reshoot_receivers): the
+// patches it recomputes must be of the same shot as those it keeps, i.e. from what it sent at
+// its latest shot and at the scale EnergyConservation gave its meshes; the shafts must flag
+// every patch whose light the object can change.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "solver/dynamic/change_ops.hpp"
+#include "solver/shooting/residues.hpp"
+#include "tests/solver/test_scenes.hpp"
+
+namespace imrad {
+namespace {
+
+// A grey box with a two-sided table top in layer "table", lit by one isotropic lamp.
+Scene room_with_table() {
+  Scene scene = testing::grey_scene();
+  scene.materials = {Material{"wall", {0.5}, 0.0, false, 1.0},
+                     Material{"wood", {0.4}, 0.0, false, 1.0}};
+  testing::add_inward_box(scene, 4.0, 3.0, 2.8, false);  // layer "box"
+  scene.layers.push_back(Layer{"table"});
+  const int table = static_cast<int>(scene.layers.size() - 1);
+  scene.surfaces.push_back(
+      testing::make_surface(6, testing::rect_z(1.5, 1.0, 2.5, 2.0, 0.75, true), table, 1));
+  scene.surfaces.push_back(
+      testing::make_surface(7, testing::rect_z(1.5, 1.0, 2.5, 2.0, 0.749, false), table, 1));
+  testing::add_isotropic(scene, Vec3(2.0, 1.5, 2.5), 300.0, "lamp");
+  scene.solver.convergence = 2e-3;
+  return scene;
+}
+
+// Photometric flux of IM(l,R) for every layer and receiver, layer-major.
+std::vector<double> mesh_fluxes(const SolverState& state) {
+  std::vector<double> out;
+  const std::vector<double> ones(static_cast<std::size_t>(state.bands()), 1.0);
+  for (std::size_t l = 0; l < state.layer_count(); ++l)
+    for (const ReceiverSurface& r : state.receivers()) {
+      const InteractionMesh* m = state.mesh(static_cast<int>(l), r.surface_id);
+      out.push_back(m ? weighted_flux_lm(*m, ones, state.photopic_weights()) : 0.0);
+    }
+  return out;
+}
+
+void expect_same_fluxes(const std::vector<double>& a, const std::vector<double>& b,
+                        double relative) {
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t i = 0; i < a.size(); ++i)
+    EXPECT_NEAR(a[i], b[i], relative * std::max(std::abs(b[i]), 1e-9)) << "layer×receiver " << i;
+}
+
+TEST(PartialReshoot, RecomputedReceiversRepeatTheLayersLatestShot) {
+  const Scene scene = room_with_table();
+  SolverState state(scene, scene.solver);
+  solve(state, ShootingOptions{});
+  const int box = scene.find_layer("box");
+  // The walls' meshes were rescaled (by ~1.2% here): without their scale the recomputed
+  // meshes would come out that much dark; from the current meshes instead of RM (other layers
+  // shot after the walls) they would differ too.
+  ASSERT_GT(std::abs(state.layer(box).kernel_scale() - 1.0), 1e-3);
+  const std::vector<double> before = mesh_fluxes(state);
+  // Half the receivers recomputed whole, half kept (all recomputed, the balance after the
+  // rebuild would restore a missing scale).
+  std::vector<char> half(state.receivers().size(), 0);
+  for (std::size_t i = 0; i < half.size(); i += 2) half[i] = 1;
+  reshoot_receivers(state, box, half, [](std::size_t, const Polygon&) { return false; });
+  // The same sample points, emission and scale: equal to rounding (vertex values are floats,
+  // 6e-8 each; the balance factor after the rebuild is 1 up to it), against ~0.6% for a
+  // missing scale.
+  expect_same_fluxes(mesh_fluxes(state), before, 1e-6);
+}
+
+TEST(PartialReshoot, ShaftsFlagEveryPatchTheRemovedTableChanges) {
+  const Scene scene = room_with_table();
+  ShootingOptions correct_only;
+  correct_only.propagate_changes = false;
+  ChangeSpec remove;
+  remove.op = "remove";
+  remove.layer = "table";
+  // By the shafts: the box re-shoots in part.
+  SolverState by_shafts(scene, scene.solver);
+  solve(by_shafts, ShootingOptions{});
+  const std::uint64_t evaluations_before = by_shafts.stats().illuminance_evaluations;
+  apply_change(by_shafts, remove, correct_only);
+  const std::uint64_t shaft_evaluations =
+      by_shafts.stats().illuminance_evaluations - evaluations_before;
+  // Every patch of every layer that lit the table recomputed, from the same latest shots.
+  SolverState everywhere(scene, scene.solver);
+  solve(everywhere, ShootingOptions{});
+  const int table = scene.find_layer("table");
+  std::vector<int> lit;
+  for (std::size_t l = 0; l < everywhere.layer_count(); ++l)
+    if (static_cast<int>(l) != table && everywhere.mesh(static_cast<int>(l), 6) != nullptr)
+      lit.push_back(static_cast<int>(l));
+  ASSERT_EQ(lit.size(), 2u);  // the lamp and the box
+  everywhere.remove_layer(table);
+  const std::uint64_t evaluations_removed = everywhere.stats().illuminance_evaluations;
+  const std::vector<char> every(everywhere.receivers().size(), 1);
+  for (int l : lit)
+    reshoot_receivers(everywhere, l, every, [](std::size_t, const Polygon&) { return false; });
+  const std::uint64_t all_evaluations =
+      everywhere.stats().illuminance_evaluations - evaluations_removed;
+  // A patch the shafts missed would keep the table's shadow in by_shafts.
+  expect_same_fluxes(mesh_fluxes(by_shafts), mesh_fluxes(everywhere), 1e-6);
+  // And the shafts spared work: the ceiling's patches see the box's walls past the table.
+  EXPECT_LT(shaft_evaluations, all_evaluations);
+}
+
+}  // namespace
+}  // namespace imrad
