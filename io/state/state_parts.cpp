@@ -167,6 +167,7 @@ void write_layer(StateWriter& out, const LayerRecord& layer) {
   out.f64(layer.sent_flux_lm);
   out.f64(layer.raw_received_lm);
   out.f64(layer.received_lm);
+  out.f64(layer.abs_raw_received_lm);
   out.boolean(layer.reflects);
   out.u8(static_cast<std::uint8_t>(layer.natural));
 }
@@ -208,6 +209,7 @@ LayerRecord read_layer(StateReader& in, std::size_t surfaces, int bands) {
   layer.sent_flux_lm = in.f64();
   layer.raw_received_lm = in.f64();
   layer.received_lm = in.f64();
+  layer.abs_raw_received_lm = in.f64();
   layer.reflects = in.boolean();
   const std::uint8_t natural = in.u8();
   if (natural > 2) in.corrupt(fmt::format("natural light part {}", natural));

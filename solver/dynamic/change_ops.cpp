@@ -76,7 +76,7 @@ int reshoot_around(SolverState& state, int l, std::span<const Box3> object, std:
   // A layer that reflects re-shoots in part what it sent at its latest shot, at its meshes'
   // scale (kernel_scale()); the light it gains or loses since (the object's share of it
   // among others) is its residue, shot by propagation. Without a known scale, whole.
-  if (state.layer(l).reflects && state.layer(l).kernel_scale() == 0.0) return reshoot(state, l);
+  if (state.layer(l).kernel_scale() == 0.0) return reshoot(state, l);
   const ShadowShafts shafts(state, l, object);
   std::vector<char> flagged = shafts.receivers();
   for (int s : added) flagged[static_cast<std::size_t>(s)] = 1;
@@ -189,6 +189,7 @@ ChangeStats apply_change(SolverState& state, const ChangeSpec& change, const Sho
     if (scalable) {
       out.meshes_scaled = scale_layer_meshes(state, l, factors);
       layer.sent_flux_lm *= photometric_value(factors, state.photopic_weights());
+      layer.scale_received(photometric_value(factors, state.photopic_weights()));
       if (std::all_of(factors.begin(), factors.end(), [&](double f) { return f == factors.front(); })) {
         // res(E,R) = ρ_R ∫|IM − RM| for R in L scales with ρ_R (paper §3.1: the correction
         // scales E's residue); res(L,·) is recomputed, IM(L,·) having scaled but not RM(L,·).
@@ -246,6 +247,7 @@ ChangeStats apply_change(SolverState& state, const ChangeSpec& change, const Sho
     if (l >= 0) {
       out.meshes_scaled = scale_layer_meshes(state, l, std::vector<double>(static_cast<std::size_t>(nb), factor));
       state.layer(l).sent_flux_lm *= factor;
+      state.layer(l).scale_received(factor);
       refresh_residues(state, l, -1);  // only IM(L,·) changed
     }
   } else if (change.op == "set_spectrum") {

@@ -221,6 +221,7 @@ double shoot_layer(SolverState& state, int l, double threshold,
     factor = conserve_energy(state, sources, sent_lm, raw_lm, conservation, outcomes);
   layer.raw_received_lm = raw_lm;
   layer.received_lm = factor * raw_lm;
+  layer.abs_raw_received_lm = std::abs(raw_lm);
   for (std::size_t i = 0; i < receivers.size(); ++i)
     state.set_mesh(l, receivers[i].surface_id, std::move(outcomes[i].mesh));
   update_residues_after_shot(state, l);
@@ -279,6 +280,7 @@ double shoot_layer_delta(SolverState& state, int l, double threshold, const Ener
     }
     layer.raw_received_lm += raw_lm;
     layer.received_lm += factor * raw_lm;
+    layer.abs_raw_received_lm += std::abs(raw_lm);
     tbb::parallel_for(std::size_t{0}, receivers.size(), [&](std::size_t i) {
       if (!outcomes[i].mesh) return;
       const InteractionMesh* base = sums[i] ? sums[i].get() : state.mesh(l, receivers[i].surface_id);
@@ -305,7 +307,7 @@ double reshoot_receivers(SolverState& state, int l, const std::vector<char>& fla
   // Direct light is never rescaled (a layer with sources as well as reflecting surfaces keeps
   // its sources' scale).
   const EmitterSet last_shot = state.last_shot_emitter_set(l);
-  const double scale = direct_light(last_shot) ? 1.0 : layer.kernel_scale();
+  const double scale = direct_light(last_shot) ? 1.0 : layer.kernel_scale(conservation.max_correction);
   if (scale == 0.0) throw std::logic_error("reshoot_receivers: the scale of the layer's meshes is unknown");
   EmitterSet sources = last_shot;
   if (scale != 1.0)
@@ -339,7 +341,7 @@ double reshoot_receivers(SolverState& state, int l, const std::vector<char>& fla
     for (const ReceiverSurface& r : receivers)
       if (InteractionMesh* m = state.mesh_for_update(l, r.surface_id))
         m->scale(std::vector<double>(static_cast<std::size_t>(state.bands()), factor));
-    layer.received_lm *= factor;
+    layer.received_lm *= factor;  // the meshes' scale is now factor times what it was
   }
   tbb::parallel_for(std::size_t{0}, receivers.size(), [&](std::size_t i) {
     if (!flagged[i] && factor == 1.0) return;

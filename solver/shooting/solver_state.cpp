@@ -347,6 +347,7 @@ void SolverState::remove_layer(int l) {
   layer.sent_flux_lm = 0.0;
   layer.raw_received_lm = 0.0;
   layer.received_lm = 0.0;
+  layer.abs_raw_received_lm = 0.0;
   layer.reflects = false;
   rebuild_ray_caster();
 }

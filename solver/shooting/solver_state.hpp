@@ -2,6 +2,7 @@
 // Everything the solver keeps between steps: receivers as convex pieces, the computed bands,
 // the ray caster, each layer's luminaires, IM(E,R) and RM(E,R) for every layer E and surface
 // R, and the residues res(E,R) (paper §2.3).
+#include <cmath>
 #include <memory>
 #include <optional>
 #include <vector>
@@ -41,19 +42,27 @@ struct LayerRecord {
   double last_threshold = 0.0;           // refinement threshold of its latest shot
   double sent_flux_lm = 0.0;             // flux it sent in its latest shot
   bool reflects = false;                 // has a surface with ρ > 0
-  // What IM(l,·) received before and after EnergyConservation rescaled it (photometric lm),
-  // over its latest whole shot and the delta shots since: their ratio is the scale of the
-  // meshes, applied to the patches a partial re-shoot recomputes (kernel_scale()).
+  // What IM(l,·) received before and after EnergyConservation rescaled it (photometric lm,
+  // signed), over its latest whole shot and the delta shots since, and Σ |before|: the ratio
+  // is the scale of the meshes, applied to the patches a partial re-shoot recomputes.
   double raw_received_lm = 0.0;
   double received_lm = 0.0;
+  double abs_raw_received_lm = 0.0;
   NaturalLight::Part natural = NaturalLight::Part::none;  // the sky's or the sun's layer
 
-  // received / raw; 1 before any rescaled shot; 0 when unknown (nothing received, or a sum of
-  // deltas of both signs that leaves no meaningful ratio).
-  double kernel_scale() const {
-    if (raw_received_lm == 0.0 && received_lm == 0.0) return 1.0;
-    const double scale = raw_received_lm > 0.0 ? received_lm / raw_received_lm : 0.0;
-    return scale > 0.5 && scale < 2.0 ? scale : 0.0;
+  // received / raw; 1 before any shot; 0 when unknown: deltas of both signs that nearly
+  // cancel (a ratio of differences), or a scale beyond what one shot's rescale allows.
+  double kernel_scale(double max_rescale = 0.05) const {
+    if (abs_raw_received_lm == 0.0) return 1.0;
+    if (raw_received_lm < 0.5 * abs_raw_received_lm) return 0.0;
+    const double scale = received_lm / raw_received_lm;
+    return std::abs(scale - 1.0) <= 2.0 * max_rescale ? scale : 0.0;
+  }
+  // A change that scales IM(l,·) by `factor` (photometric) scales what it received.
+  void scale_received(double factor) {
+    raw_received_lm *= factor;
+    received_lm *= factor;
+    abs_raw_received_lm *= std::abs(factor);
   }
 };
 

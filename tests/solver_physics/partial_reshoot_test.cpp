@@ -106,5 +106,49 @@ TEST(PartialReshoot, ShaftsFlagEveryPatchTheRemovedTableChanges) {
   EXPECT_LT(shaft_evaluations, all_evaluations);
 }
 
+TEST(PartialReshoot, AfterRemoveTheWallsMatchAWholeShotOfTheirLatestEmission) {
+  const Scene scene = room_with_table();
+  const int box = scene.find_layer("box");
+  const int table = scene.find_layer("table");
+  ShootingOptions correct_only;
+  correct_only.propagate_changes = false;
+  ChangeSpec remove;
+  remove.op = "remove";
+  remove.layer = "table";
+  SolverState in_part(scene, scene.solver);
+  solve(in_part, ShootingOptions{});
+  ASSERT_EQ(in_part.layer(box).last_threshold, scene.solver.relative_error);  // kept patches: final
+  apply_change(in_part, remove, correct_only);
+  // The same state, the table removed, the walls' incoming light set back to RM (what they
+  // had at their latest shot, the table's share included), then one whole shot of the walls.
+  SolverState whole(scene, scene.solver);
+  solve(whole, ShootingOptions{});
+  whole.remove_layer(table);
+  for (int s : whole.layer(box).surfaces)
+    for (std::size_t e = 0; e < whole.layer_count(); ++e) {
+      const InteractionMesh* rm = whole.residual_mesh(static_cast<int>(e), s);
+      whole.set_mesh(static_cast<int>(e), s, rm ? std::make_unique<InteractionMesh>(*rm) : nullptr);
+    }
+  shoot_layer(whole, box, scene.solver.relative_error);
+  // Both are balanced to what was sent minus what escapes without the table; the kept patches
+  // and the whole shot's differ by re-meshing only (2e-3 per receiver; the totals to 1e-4).
+  // Without the balance the total comes out 0.15% low and the test fails: the walls' rescale
+  // moves with the geometry. (Nearly every patch is recomputed here, so the balance alone
+  // would restore a missing scale: RecomputedReceiversRepeatTheLayersLatestShot covers it.)
+  const std::vector<double> ones{1.0};
+  double total_in_part = 0.0, total_whole = 0.0;
+  for (const ReceiverSurface& r : whole.receivers()) {
+    if (!r.active()) continue;
+    const double a =
+        weighted_flux_lm(*in_part.mesh(box, r.surface_id), ones, in_part.photopic_weights());
+    const double b =
+        weighted_flux_lm(*whole.mesh(box, r.surface_id), ones, whole.photopic_weights());
+    EXPECT_NEAR(a, b, 2e-3 * b) << "receiver " << r.surface_id;
+    total_in_part += a;
+    total_whole += b;
+  }
+  EXPECT_NEAR(total_in_part, total_whole, 1e-4 * total_whole);
+}
+
 }  // namespace
 }  // namespace imrad

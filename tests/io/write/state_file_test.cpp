@@ -97,6 +97,7 @@ void expect_same_state(const SolverState& a, const SolverState& b) {
     EXPECT_TRUE(same_bits(x.sent_flux_lm, y.sent_flux_lm));
     EXPECT_TRUE(same_bits(x.raw_received_lm, y.raw_received_lm));
     EXPECT_TRUE(same_bits(x.received_lm, y.received_lm));
+    EXPECT_TRUE(same_bits(x.abs_raw_received_lm, y.abs_raw_received_lm));
     EXPECT_EQ(x.reflects, y.reflects);
     EXPECT_EQ(x.natural, y.natural);
     ASSERT_EQ(x.luminaires.size(), y.luminaires.size());
