@@ -49,6 +49,16 @@ void expect_same_fluxes(const std::vector<double>& a, const std::vector<double>&
     EXPECT_NEAR(a[i], b[i], relative * std::max(std::abs(b[i]), 1e-9)) << "layer×receiver " << i;
 }
 
+// apply_change of "remove table", the correction only (no propagation).
+void correct_removal_of_the_table(SolverState& state) {
+  ShootingOptions correct_only;
+  correct_only.propagate_changes = false;
+  ChangeSpec remove;
+  remove.op = "remove";
+  remove.layer = "table";
+  apply_change(state, remove, correct_only);
+}
+
 TEST(PartialReshoot, RecomputedReceiversRepeatTheLayersLatestShot) {
   const Scene scene = room_with_table();
   SolverState state(scene, scene.solver);
@@ -72,16 +82,11 @@ TEST(PartialReshoot, RecomputedReceiversRepeatTheLayersLatestShot) {
 
 TEST(PartialReshoot, ShaftsFlagEveryPatchTheRemovedTableChanges) {
   const Scene scene = room_with_table();
-  ShootingOptions correct_only;
-  correct_only.propagate_changes = false;
-  ChangeSpec remove;
-  remove.op = "remove";
-  remove.layer = "table";
   // By the shafts: the box re-shoots in part.
   SolverState by_shafts(scene, scene.solver);
   solve(by_shafts, ShootingOptions{});
   const std::uint64_t evaluations_before = by_shafts.stats().illuminance_evaluations;
-  apply_change(by_shafts, remove, correct_only);
+  correct_removal_of_the_table(by_shafts);
   const std::uint64_t shaft_evaluations =
       by_shafts.stats().illuminance_evaluations - evaluations_before;
   // Every patch of every layer that lit the table recomputed, from the same latest shots.
@@ -110,15 +115,10 @@ TEST(PartialReshoot, AfterRemoveTheWallsMatchAWholeShotOfTheirLatestEmission) {
   const Scene scene = room_with_table();
   const int box = scene.find_layer("box");
   const int table = scene.find_layer("table");
-  ShootingOptions correct_only;
-  correct_only.propagate_changes = false;
-  ChangeSpec remove;
-  remove.op = "remove";
-  remove.layer = "table";
   SolverState in_part(scene, scene.solver);
   solve(in_part, ShootingOptions{});
   ASSERT_EQ(in_part.layer(box).last_threshold, scene.solver.relative_error);  // kept patches: final
-  apply_change(in_part, remove, correct_only);
+  correct_removal_of_the_table(in_part);
   // The same state, the table removed, the walls' incoming light set back to RM (what they
   // had at their latest shot, the table's share included), then one whole shot of the walls.
   SolverState whole(scene, scene.solver);
