@@ -115,7 +115,8 @@ void refresh_sky_views(SolverState& state, std::span<const Box3> object, bool po
     if (!receivers[i].active()) return;
     SkyCounters counters;
     views->for_each(receivers[i].surface_id, [&](const SkyViewCache::Key& key, std::vector<SkyViewPiece>& pieces) {
-      if (shafts.may_change(Box3(key.point, key.point))) retrace_sky_view(key.point, state.rays(), sampling, pieces, counters);
+      if (shafts.may_change(Box3(key.point, key.point)))
+        retrace_sky_view(key.point, state.rays(), sampling, pieces, counters, object);
     });
     rays[i] = counters.sky_rays;
   });

@@ -135,15 +135,27 @@ void portal_sky_view(const Vec3& point, const Vec3& normal, const RayCaster& ray
 }
 
 void retrace_sky_view(const Vec3& point, const RayCaster& rays, const SkySampling& settings,
-                      std::vector<SkyViewPiece>& view, SkyCounters& counters) {
+                      std::vector<SkyViewPiece>& view, SkyCounters& counters,
+                      std::span<const Box3> changed) {
   std::vector<ShadowRay> batch;
+  std::vector<std::size_t> cast;  // indices into view of the rays in batch
   batch.reserve(view.size());
-  for (const SkyViewPiece& piece : view)
-    batch.push_back(ShadowRay{point, sky_view_direction(piece), settings.ray_epsilon_m, settings.ray_far_m});
+  cast.reserve(view.size());
+  const Box3 at_point(point, point);
+  for (std::size_t i = 0; i < view.size(); ++i) {
+    const Vec3 direction = sky_view_direction(view[i]);
+    const bool may_change =
+        changed.empty() || std::any_of(changed.begin(), changed.end(), [&](const Box3& box) {
+          return rays_along_meet(at_point, direction, box);
+        });
+    if (!may_change) continue;
+    batch.push_back(ShadowRay{point, direction, settings.ray_epsilon_m, settings.ray_far_m});
+    cast.push_back(i);
+  }
   std::vector<std::uint8_t> blocked(batch.size());
   rays.occluded(batch, blocked);
   counters.sky_rays += batch.size();
-  for (std::size_t i = 0; i < view.size(); ++i) set_sky_view_blocked(view[i], blocked[i] != 0);
+  for (std::size_t k = 0; k < cast.size(); ++k) set_sky_view_blocked(view[cast[k]], blocked[k] != 0);
 }
 
 namespace {

@@ -4,8 +4,10 @@
 // depend on threads. A ray that leaves the scene sees the sky above the horizon and the ground
 // below it (SPEC.md §2 "sky").
 #include <cstdint>
+#include <span>
 #include <vector>
 
+#include "solver/geometry/shaft.hpp"
 #include "solver/kernels/portal_opening.hpp"
 #include "solver/kernels/sky_view.hpp"
 #include "solver/photometry/cie_sky.hpp"
@@ -85,9 +87,12 @@ void portal_sky_view(const Vec3& point, const Vec3& normal, const RayCaster& ray
                      const SkySampling& settings, const std::vector<PortalOpening>& portals,
                      SkyCounters& counters, std::vector<SkyViewPiece>& out);
 // Casts a kept view's rays again after a change of geometry that left the portals as they were:
-// each piece's blocked flag as portal_sky_view would set it now.
+// each piece's blocked flag as portal_sky_view would set it now. With `changed` (boxes holding
+// every surface that came or went), only the rays that meet one of them are cast: no other
+// ray can change.
 void retrace_sky_view(const Vec3& point, const RayCaster& rays, const SkySampling& settings,
-                      std::vector<SkyViewPiece>& view, SkyCounters& counters);
+                      std::vector<SkyViewPiece>& view, SkyCounters& counters,
+                      std::span<const Box3> changed = {});
 
 // E = E_dn cos i × the visible fraction of the solar disc × the transmittance of every portal
 // the sun's rays cross (0 without a sun, or facing away from it).

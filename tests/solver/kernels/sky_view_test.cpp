@@ -130,8 +130,22 @@ TEST(SkyView, AViewRecordedUnderOneSkyGivesAnotherSkyExactly) {
   std::vector<Polygon> without_post = room();
   without_post.pop_back();
   const auto open = make_embree_ray_caster(without_post);
+  // Limited to the rays that meet the post's box, the re-trace casts fewer rays and flags the
+  // same pieces as casting them all.
+  std::vector<SkyViewPiece> limited = view;
+  const auto blocked_by_post = blocked(view);
+  Box3 post_box;
+  for (const Vec3& v : room().back()) post_box.extend(v);
+  post_box.min().array() -= 1e-6;
+  post_box.max().array() += 1e-6;
+  SkyCounters limited_counters;
+  retrace_sky_view(points[0].first, *open, settings, limited, limited_counters, std::span<const Box3>(&post_box, 1));
   retrace_sky_view(points[0].first, *open, settings, view, counters);
   EXPECT_EQ(blocked(view), 0);
+  EXPECT_LT(limited_counters.sky_rays, view.size());
+  EXPECT_GE(limited_counters.sky_rays, static_cast<std::uint64_t>(blocked_by_post));  // those at least
+  ASSERT_EQ(limited.size(), view.size());
+  for (std::size_t i = 0; i < view.size(); ++i) EXPECT_EQ(limited[i].code, view[i].code);
   std::vector<SkyViewPiece> fresh;
   portal_sky_view(points[0].first, points[0].second, *open, settings, portals, counters, fresh);
   ASSERT_EQ(view.size(), fresh.size());
