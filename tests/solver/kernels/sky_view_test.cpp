@@ -135,7 +135,8 @@ TEST(SkyView, AViewRecordedUnderOneSkyGivesAnotherSkyExactly) {
   std::vector<SkyViewPiece> limited = view;
   const auto blocked_by_post = blocked(view);
   Box3 post_box;
-  for (const Vec3& v : room().back()) post_box.extend(v);
+  const std::vector<Polygon> with_post = room();
+  for (const Vec3& v : with_post.back()) post_box.extend(v);
   post_box.min().array() -= 1e-6;
   post_box.max().array() += 1e-6;
   SkyCounters limited_counters;
