@@ -302,10 +302,8 @@ double reshoot_receivers(SolverState& state, int l, const std::vector<char>& fla
                          const EnergyConservation& conservation) {
   const auto start = Clock::now();
   LayerRecord& layer = state.layer(l);
-  // What the layer sent at its latest shot, at the scale EnergyConservation gave its meshes:
-  // the patches recomputed and those kept are of one shot.
-  // Direct light is never rescaled (a layer with sources as well as reflecting surfaces keeps
-  // its sources' scale).
+  // What the layer sent at its latest shot, at the scale EnergyConservation gave its meshes
+  // (direct light is never rescaled): the patches recomputed and those kept are of one shot.
   const EmitterSet last_shot = state.last_shot_emitter_set(l);
   const double scale = direct_light(last_shot) ? 1.0 : layer.kernel_scale(conservation.max_correction);
   if (scale == 0.0) throw std::logic_error("reshoot_receivers: the scale of the layer's meshes is unknown");
