@@ -25,6 +25,7 @@ struct SolveArgs {
   bool no_changes = false;
   bool no_multigrid = false;
   bool full_propagation = false;
+  bool rebuild_shadows = false;
   bool quiet = false;
   std::string save_state;  // empty: none
 };
@@ -34,6 +35,7 @@ struct ChangeArgs {
   std::string state, op, out_dir, save_state;
   std::optional<int> threads;
   bool full_propagation = false;
+  bool rebuild_shadows = false;
   bool quiet = false;
 };
 
@@ -42,6 +44,7 @@ struct ProbeArgs {
   SolverOverrides overrides;
   bool after_changes = false;
   bool full_propagation = false;
+  bool rebuild_shadows = false;
   bool quiet = false;
 };
 

@@ -41,6 +41,9 @@ int main(int argc, char** argv) {
   solve_cmd->add_flag("--full-propagation", solve.full_propagation,
                       "correct and propagate changes by whole re-shoots, as the paper does, not "
                       "by shooting only what changed where it can change (for comparisons)");
+  solve_cmd->add_flag("--rebuild-shadows", solve.rebuild_shadows,
+                      "correct remove, add and move by recomputing every patch in a shadow shaft, not by gathering "
+                      "only the light the object cuts (for comparisons)");
   solve_cmd->add_flag("--quiet", solve.quiet, "no progress output");
   solve_cmd->add_option("--save-state", solve.save_state,
                         "write the solved state (after the changes) to this file");
@@ -56,6 +59,9 @@ int main(int argc, char** argv) {
       ->check(CLI::NonNegativeNumber);
   change_cmd->add_flag("--full-propagation", change.full_propagation,
                        "correct and propagate by whole re-shoots, as the paper does (for comparisons)");
+  change_cmd->add_flag("--rebuild-shadows", change.rebuild_shadows,
+                       "correct remove, add and move by recomputing every patch in a shadow shaft, not by gathering "
+                      "only the light the object cuts (for comparisons)");
   change_cmd->add_flag("--quiet", change.quiet, "no progress output");
 
   imrad::ProbeArgs probe;
@@ -68,6 +74,9 @@ int main(int argc, char** argv) {
   probe_cmd->add_flag("--full-propagation", probe.full_propagation,
                       "correct and propagate the changes by whole re-shoots, as the paper does (for "
                       "comparisons)");
+  probe_cmd->add_flag("--rebuild-shadows", probe.rebuild_shadows,
+                      "correct remove, add and move by recomputing every patch in a shadow shaft, not by gathering "
+                      "only the light the object cuts (for comparisons)");
   probe_cmd->add_flag("--quiet", probe.quiet, "no progress output");
 
   imrad::ReferenceArgs reference;

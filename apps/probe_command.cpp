@@ -32,6 +32,7 @@ int run_probe(const ProbeArgs& args) {
   ShootingOptions options;
   options.progress = printer.callback();
   options.delta_propagation = options.shaft_reshoots = !args.full_propagation;
+  options.differential_reshoots = !args.rebuild_shadows;
   check_changes_for_method(settings, scene, args.after_changes);
   solve_with_method(state, options);
   if (args.after_changes) {

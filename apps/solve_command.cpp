@@ -84,6 +84,7 @@ int run_solve(const SolveArgs& args) {
   options.every = args.every;
   options.multigrid = !args.no_multigrid;
   options.delta_propagation = options.shaft_reshoots = !args.full_propagation;
+  options.differential_reshoots = !args.rebuild_shadows;
   options.on_step = [&](int) { folder.write_step(state); };
   check_changes_for_method(settings, scene, !args.no_changes);
   solve_with_method(state, options);

@@ -9,6 +9,7 @@
 #include "solver/dynamic/shadow_shafts.hpp"
 #include "solver/geometry/rotation.hpp"
 #include "solver/photometry/intensity_distribution.hpp"
+#include "solver/shooting/partial_reshoot.hpp"
 #include "solver/shooting/residues.hpp"
 
 namespace imrad {
@@ -63,11 +64,13 @@ bool has_portal(const SolverState& state, std::span<const int> surfaces) {
 }
 
 // A geometry change's correction for layer l (§3.3, which re-shoots l whole): with shaft
-// re-shoots, IM(l,R) is recomputed only where the object (`object`: boxes of its surfaces
-// where it was and where it is) can cut R's view of l's emitters, patch by patch, and on the
-// `added` surfaces. Returns the meshes recomputed (in part or whole).
+// re-shoots, IM(l,R) is corrected only where the object (`object`: boxes of its surfaces
+// where it was and where it is) can cut R's view of l's emitters, and built on the `added`
+// surfaces. Layers of luminaires and surfaces gather only the light the object cuts
+// (`changes`, reshoot_difference); natural light, whose sky views are kept per point,
+// recomputes the patches in a shaft (reshoot_receivers). Returns the meshes corrected.
 int reshoot_around(SolverState& state, int l, std::span<const Box3> object, std::span<const int> added,
-                   bool portals_change, const ShootingOptions& options) {
+                   std::span<const ObjectChange> changes, bool portals_change, const ShootingOptions& options) {
   if (!options.shaft_reshoots) return reshoot(state, l);
   // An opening that comes or goes changes where daylight gets in at all (the culling of
   // receivers that see no opening); a layer with sources not shot yet (a luminous surface
@@ -79,14 +82,30 @@ int reshoot_around(SolverState& state, int l, std::span<const Box3> object, std:
   if (state.layer(l).kernel_scale() == 0.0) return reshoot(state, l);
   const ShadowShafts shafts(state, l, object);
   std::vector<char> flagged = shafts.receivers();
-  for (int s : added) flagged[static_cast<std::size_t>(s)] = 1;
-  // Within a flagged receiver, only the patches in a shaft are recomputed.
-  reshoot_receivers(state, l, flagged,
-                    [&](std::size_t, const Polygon& patch) { return !shafts.may_change(patch); });
+  std::vector<char> whole(flagged.size(), 0);
+  for (int s : added) flagged[static_cast<std::size_t>(s)] = whole[static_cast<std::size_t>(s)] = 1;
+  if (options.differential_reshoots && state.layer(l).natural == NaturalLight::Part::none && !changes.empty()) {
+    reshoot_difference(state, l, flagged, changes, whole);
+  } else {
+    // Within a flagged receiver, only the patches in a shaft are recomputed.
+    reshoot_receivers(state, l, flagged,
+                      [&](std::size_t, const Polygon& patch) { return !shafts.may_change(patch); });
+  }
   int recomputed = 0;
   for (std::size_t i = 0; i < flagged.size(); ++i)
     recomputed += flagged[i] && state.mesh(l, state.receivers()[i].surface_id) ? 1 : 0;
   return recomputed;
+}
+
+// The active surfaces' pieces, those of `surfaces` alone (`only`) or all but them.
+std::vector<Polygon> blocker_pieces(const SolverState& state, std::span<const int> surfaces, bool only) {
+  std::vector<char> listed(state.receivers().size(), 0);
+  for (int s : surfaces) listed[static_cast<std::size_t>(s)] = 1;
+  std::vector<Polygon> out;
+  for (const ReceiverSurface& r : state.receivers())
+    if (r.active() && (listed[static_cast<std::size_t>(r.surface_id)] != 0) == only)
+      out.insert(out.end(), r.pieces.begin(), r.pieces.end());
+  return out;
 }
 
 // Brings the kept sky views (sky_view_cache.hpp) up to a change of geometry: drops them all
@@ -329,16 +348,23 @@ ChangeStats apply_change(SolverState& state, const ChangeSpec& change, const Sho
     const std::vector<int> lit_it = layers_lighting(state, l);
     const std::vector<Box3> object = surface_boxes(state, state.layer(l).surfaces);
     const bool portals_change = has_portal(state, state.layer(l).surfaces);
+    const std::unique_ptr<RayCaster> removed =
+        make_embree_ray_caster(blocker_pieces(state, state.layer(l).surfaces, true));
     state.remove_layer(l);
     refresh_sky_views(state, object, portals_change);
+    // The light the layer's surfaces cut and nothing else does comes back (the scene now is
+    // the scene without them).
+    const ObjectChange gone{removed.get(), &state.rays(), object, 1.0, state.occluders()};
     for (int e : lit_it)
-      if (state.layer(e).shots > 0) out.meshes_recomputed += reshoot_around(state, e, object, {}, portals_change, options);
+      if (state.layer(e).shots > 0)
+        out.meshes_recomputed += reshoot_around(state, e, object, {}, {&gone, 1}, portals_change, options);
     refresh_all_residues(state);
   } else if (change.op == "add" || change.op == "move") {
     std::vector<int> skip;     // layers whose light is gone with their old surfaces (move)
     std::vector<int> lit_old;  // layers that lit the moved surfaces where they were
     std::vector<int> added;
     std::vector<Box3> object;  // where the surfaces were (move) and where they are
+    std::unique_ptr<RayCaster> moved_from;  // the moved surfaces where they were
     bool portals_change = false;
     if (change.op == "add") {
       if (change.added_surfaces.empty()) throw std::invalid_argument("add: no surfaces to add");
@@ -367,13 +393,25 @@ ChangeStats apply_change(SolverState& state, const ChangeSpec& change, const Sho
       lit_old = layers_lighting(state, l);
       object = surface_boxes(state, state.layer(l).surfaces);
       portals_change = has_portal(state, state.layer(l).surfaces);
+      moved_from = make_embree_ray_caster(blocker_pieces(state, state.layer(l).surfaces, true));
       state.remove_layer(l);
       added = state.add_surfaces(moved, layer_table, material_table);
       skip.push_back(l);
     }
-    for (const Box3& b : surface_boxes(state, added)) object.push_back(b);
+    const std::vector<Box3> object_from = object;  // move: where the surfaces were
+    const std::vector<Box3> object_to = surface_boxes(state, added);
+    object.insert(object.end(), object_to.begin(), object_to.end());
     portals_change = portals_change || has_portal(state, added);
     refresh_sky_views(state, object, portals_change);
+    // The light the surfaces cut where they were comes back, what they cut where they are
+    // goes, each of what nothing else cuts (the rest: the scene without them at either place).
+    const std::unique_ptr<RayCaster> moved_to = make_embree_ray_caster(blocker_pieces(state, added, true));
+    const std::vector<Polygon> rest_pieces = blocker_pieces(state, added, false);
+    const std::unique_ptr<RayCaster> rest = make_embree_ray_caster(rest_pieces);
+    const OccluderCulling rest_occluders(rest_pieces, state.visibility().ray_epsilon_m);
+    std::vector<ObjectChange> changes;
+    if (moved_from) changes.push_back(ObjectChange{moved_from.get(), rest.get(), object_from, 1.0, &rest_occluders});
+    changes.push_back(ObjectChange{moved_to.get(), rest.get(), object_to, -1.0, &rest_occluders});
     // Paper §3.3: of the layers that have shot, those whose light reaches the new surfaces
     // (either side: they shadow what is behind) re-shoot, which lights them and casts their
     // shadows, as do the layers that lit the moved surfaces where they were. The others would
@@ -383,7 +421,7 @@ ChangeStats apply_change(SolverState& state, const ChangeSpec& change, const Sho
       const int ei = static_cast<int>(e);
       if (state.layer(ei).shots == 0 || std::find(skip.begin(), skip.end(), ei) != skip.end()) continue;
       if (layer_reaches(state, ei, added) || std::find(lit_old.begin(), lit_old.end(), ei) != lit_old.end())
-        out.meshes_recomputed += reshoot_around(state, ei, object, added, portals_change, options);
+        out.meshes_recomputed += reshoot_around(state, ei, object, added, changes, portals_change, options);
     }
     refresh_all_residues(state);
   } else {

@@ -59,6 +59,8 @@ ShadowShafts::ShadowShafts(const SolverState& state, int l, std::span<const Box3
   const double rim_m =
       extent.diagonal().norm() * std::tan((kSunAngularRadiusDeg + 0.05) * std::numbers::pi / 180.0);
   for (Box3& b : object_for_sun_) b = grown(b, rim_m);
+  for (const Box3& b : object_) object_hull_.extend(b);
+  for (const Box3& b : object_for_sun_) object_for_sun_hull_.extend(b);
   // Shadow rays start at vertices moved inside their patch by the vertex inset, off the
   // surface by the ray offset: up to both outside a patch's box (beyond an opening, a shift
   // of the start grows with distance, so the receiver's box is grown, not the object's).
@@ -72,15 +74,18 @@ bool ShadowShafts::may_change(const Box3& patch_box) const {
   // a tilted receiver's plane: every receiver may change.
   if (sky_ && openings_.empty() && !object_.empty()) return true;
   const Box3 patch = grown(patch_box, receiver_margin_m_);
-  for (std::size_t k = 0; k < object_.size(); ++k) {
-    const Box3& o = object_[k];
+  // The hull of the object's boxes first: a segment or ray that misses it misses them all.
+  const auto meets = [&](const Box3& o, const Box3& o_sun) {
     for (const Box3& e : emitters_)
       if (segments_between_meet(e, patch, o)) return true;
     if (sky_)
       for (const Box3& p : openings_)
         if (rays_through_meet(patch, p, o)) return true;
-    if (sun_ && rays_along_meet(patch, sun_direction_, object_for_sun_[k])) return true;
-  }
+    return sun_ && rays_along_meet(patch, sun_direction_, o_sun);
+  };
+  if (object_.size() > 1 && !meets(object_hull_, object_for_sun_hull_)) return false;
+  for (std::size_t k = 0; k < object_.size(); ++k)
+    if (meets(object_[k], object_for_sun_[k])) return true;
   return false;
 }
 

@@ -44,6 +44,23 @@ bool rays_through_meet(const Box3& from, const Box3& through, const Box3& obstac
                           std::numeric_limits<double>::infinity());
 }
 
+bool segment_meets_box(const Vec3& origin, const Vec3& direction, double t_near, double t_far, const Box3& box) {
+  double t0 = t_near, t1 = t_far;
+  for (int a = 0; a < 3; ++a) {
+    const double o = origin[a], d = direction[a];
+    if (d == 0.0) {
+      if (o < box.min()[a] || o > box.max()[a]) return false;
+      continue;
+    }
+    double ta = (box.min()[a] - o) / d, tb = (box.max()[a] - o) / d;
+    if (ta > tb) std::swap(ta, tb);
+    t0 = std::max(t0, ta);
+    t1 = std::min(t1, tb);
+    if (t0 > t1) return false;
+  }
+  return true;
+}
+
 bool rays_along_meet(const Box3& from, const Vec3& direction, const Box3& obstacle) {
   if (from.isEmpty() || obstacle.isEmpty()) return false;
   return moving_box_meets(from.min(), direction, from.max(), direction, obstacle, 0.0,

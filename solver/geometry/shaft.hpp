@@ -20,4 +20,8 @@ bool rays_through_meet(const Box3& from, const Box3& through, const Box3& obstac
 // parallel beam: the sun).
 bool rays_along_meet(const Box3& from, const Vec3& direction, const Box3& obstacle);
 
+// Whether the open segment origin + t·direction, t in (t_near, t_far), meets `box` (the
+// slabs' intervals of t intersected; t_far may be infinite).
+bool segment_meets_box(const Vec3& origin, const Vec3& direction, double t_near, double t_far, const Box3& box);
+
 }  // namespace imrad

@@ -1,6 +1,7 @@
 #include "solver/kernels/sky_kernel.hpp"
 
 #include <algorithm>
+#include <limits>
 #include <cmath>
 #include <numbers>
 
@@ -141,13 +142,16 @@ void retrace_sky_view(const Vec3& point, const RayCaster& rays, const SkySamplin
   std::vector<std::size_t> cast;  // indices into view of the rays in batch
   batch.reserve(view.size());
   cast.reserve(view.size());
-  const Box3 at_point(point, point);
+  Box3 hull;  // of the changed boxes: a ray that misses it misses them all
+  for (const Box3& box : changed) hull.extend(box);
+  constexpr double kFar = std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i < view.size(); ++i) {
     const Vec3 direction = sky_view_direction(view[i]);
     const bool may_change =
-        changed.empty() || std::any_of(changed.begin(), changed.end(), [&](const Box3& box) {
-          return rays_along_meet(at_point, direction, box);
-        });
+        changed.empty() || (segment_meets_box(point, direction, 0.0, kFar, hull) &&
+                            std::any_of(changed.begin(), changed.end(), [&](const Box3& box) {
+                              return segment_meets_box(point, direction, 0.0, kFar, box);
+                            }));
     if (!may_change) continue;
     batch.push_back(ShadowRay{point, direction, settings.ray_epsilon_m, settings.ray_far_m});
     cast.push_back(i);

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "solver/geometry/occluder_culling.hpp"
+#include "solver/geometry/shaft.hpp"
 #include "solver/kernels/luminaire_kernel.hpp"
 #include "solver/kernels/sky_kernel.hpp"
 #include "solver/kernels/sky_view_cache.hpp"
@@ -77,6 +78,12 @@ class EmitterIlluminance final : public PointIlluminance {
 
   int band_count() const override { return bands_; }
   void evaluate(std::span<const Vec3> points, std::span<double> out) override;
+  // A gather of what an object changes (visibility by an ObjectShadowCaster): emitter nodes
+  // none of whose segments to the point can meet `boxes` are skipped, subtree and all, as
+  // every ray to them would count as blocked.
+  // Luminaires and emitter surfaces none of whose segments to the receiver can meet them are
+  // dropped at once.
+  void only_through(std::span<const Box3> boxes);
   bool nothing_reaches() const {
     return luminaires_.empty() && surfaces_.empty() && natural_.part == NaturalLight::Part::none;
   }
@@ -103,6 +110,8 @@ class EmitterIlluminance final : public PointIlluminance {
   SkyViewCache::Shard* sky_view_shard_ = nullptr;  // the receiver's views, when kept
   std::vector<SkyViewPiece> sky_view_;
   std::vector<std::int32_t> stack_;
+  std::vector<Box3> through_;
+  Box3 receiver_box_;  // empty for a probe
 };
 
 }  // namespace imrad

@@ -37,6 +37,10 @@ struct ShootingOptions {
   // can shadow limited to the receivers a shaft test flags (default), or, as the paper does,
   // whole re-shoots (for comparisons).
   bool shaft_reshoots = true;
+  // Of those corrections, layers of luminaires and surfaces gather only the light the object
+  // cuts and add it to IM(l,R) (reshoot_difference, default), or recompute the patches in a
+  // shaft (reshoot_receivers).
+  bool differential_reshoots = true;
   // Stop below this residue ratio when it is lower than the settings' convergence (0: the
   // settings'): a change's propagation leaves the state as converged as it found it.
   double target_ratio = 0.0;
@@ -82,20 +86,6 @@ double shoot_layer(SolverState& state, int l, double threshold,
 // wall colour change in a box). A change of both signs is shot as its positive and its
 // negative part, each renormalised on its own. Returns the wall time in seconds.
 double shoot_layer_delta(SolverState& state, int l, double threshold,
-                         const EnergyConservation& conservation = {});
-
-// Dynamic changes of geometry (paper §3.3, narrowed to the receivers a shaft test flags):
-// IM(l,R) is recomputed where `flagged[R]` (indexed like receivers()), at the final threshold,
-// from what l sent at its latest shot (its luminaires, natural light, and ρ Σ RM(·,S) + M on
-// its surfaces) at the scale EnergyConservation gave its meshes (LayerRecord::kernel_scale(),
-// which must be known: throws std::logic_error), so the meshes left alone and the recomputed
-// ones are of one shot; res(l,R) is updated there. RM is untouched: l has not shot again, and
-// what l's surfaces gained or lost since is their residue. With `unchanged` (receiver index,
-// patch polygon: whether the change cannot alter the light there), the old IM(l,R) keeps
-// those patches (rebuild_interaction_mesh). Reflected light is then balanced as a whole shot
-// is (`conservation`), every IM(l,·) rescaled by one factor. Returns the wall time.
-double reshoot_receivers(SolverState& state, int l, const std::vector<char>& flagged,
-                         const std::function<bool(std::size_t receiver, const Polygon&)>& unchanged = {},
                          const EnergyConservation& conservation = {});
 
 // Dynamic change "add" (paper §3.3): whether any light of layer `l` reaches one of `surfaces`,

@@ -1,12 +1,15 @@
 // A layer that reflects re-shoots in part after a geometry change (reshoot_receivers): the
 // patches it recomputes must be of the same shot as those it keeps, i.e. from what it sent at
 // its latest shot and at the scale EnergyConservation gave its meshes; the shafts must flag
-// every patch whose light the object can change.
+// every patch whose light the object can change. Gathering only the light the object cuts
+// (reshoot_difference) must give what recomputing every patch gives.
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <functional>
 
 #include "solver/dynamic/change_ops.hpp"
+#include "solver/shooting/partial_reshoot.hpp"
 #include "solver/shooting/residues.hpp"
 #include "tests/solver/test_scenes.hpp"
 
@@ -49,10 +52,13 @@ void expect_same_fluxes(const std::vector<double>& a, const std::vector<double>&
     EXPECT_NEAR(a[i], b[i], relative * std::max(std::abs(b[i]), 1e-9)) << "layer×receiver " << i;
 }
 
-// apply_change of "remove table", the correction only (no propagation).
-void correct_removal_of_the_table(SolverState& state) {
+// apply_change of "remove table", the correction only (no propagation); `differential`:
+// layers of luminaires and surfaces gather only the light the table cut (reshoot_difference),
+// else they recompute the patches in a shaft (reshoot_receivers).
+void correct_removal_of_the_table(SolverState& state, bool differential = true) {
   ShootingOptions correct_only;
   correct_only.propagate_changes = false;
+  correct_only.differential_reshoots = differential;
   ChangeSpec remove;
   remove.op = "remove";
   remove.layer = "table";
@@ -86,7 +92,7 @@ TEST(PartialReshoot, ShaftsFlagEveryPatchTheRemovedTableChanges) {
   SolverState by_shafts(scene, scene.solver);
   solve(by_shafts, ShootingOptions{});
   const std::uint64_t evaluations_before = by_shafts.stats().illuminance_evaluations;
-  correct_removal_of_the_table(by_shafts);
+  correct_removal_of_the_table(by_shafts, false);
   const std::uint64_t shaft_evaluations =
       by_shafts.stats().illuminance_evaluations - evaluations_before;
   // Every patch of every layer that lit the table recomputed, from the same latest shots.
@@ -148,6 +154,82 @@ TEST(PartialReshoot, AfterRemoveTheWallsMatchAWholeShotOfTheirLatestEmission) {
     total_whole += b;
   }
   EXPECT_NEAR(total_in_part, total_whole, 1e-4 * total_whole);
+}
+
+// Every IM(l,·) of the layers that lit the table recomputed whole from their latest shots,
+// after `edit` changed the geometry (as a whole re-shoot of the paper would, but without
+// re-meshing noise from a new emission).
+SolverState recomputed_everywhere(const Scene& scene, const std::vector<int>& layers,
+                                  const std::function<void(SolverState&)>& edit) {
+  SolverState state(scene, scene.solver);
+  solve(state, ShootingOptions{});
+  edit(state);
+  const std::vector<char> every(state.receivers().size(), 1);
+  for (int l : layers) reshoot_receivers(state, l, every, [](std::size_t, const Polygon&) { return false; });
+  return state;
+}
+
+// Per layer × receiver, against recomputing every patch: ΔIM is refined to the accuracy a
+// whole shot gives IM (1% of IM's mean per patch) and added to a mesh refined for the old
+// light, so each mesh's flux differs by re-meshing within that threshold (measured up to
+// 0.062% per receiver and 0.004% over a layer, remove and add); 0.2% per receiver, 0.02% over
+// each layer. A gather that missed light through the object (the table's shadow left in) is
+// off by 10–40% on the floor under it.
+void expect_like_recomputed(const SolverState& by_difference, const SolverState& everywhere) {
+  const std::vector<double> a = mesh_fluxes(by_difference), b = mesh_fluxes(everywhere);
+  ASSERT_EQ(a.size(), b.size());
+  const std::size_t receivers = everywhere.receivers().size();
+  for (std::size_t l = 0; l < everywhere.layer_count(); ++l) {
+    double total_a = 0.0, total_b = 0.0;
+    for (std::size_t r = 0; r < receivers; ++r) {
+      const std::size_t i = l * receivers + r;
+      EXPECT_NEAR(a[i], b[i], 2e-3 * std::max(std::abs(b[i]), 1e-9)) << "layer " << l << " receiver " << r;
+      total_a += a[i];
+      total_b += b[i];
+    }
+    EXPECT_NEAR(total_a, total_b, 2e-4 * std::max(std::abs(total_b), 1e-9)) << "layer " << l;
+  }
+}
+
+TEST(PartialReshoot, TheLightTheRemovedTableCutMatchesRecomputingEveryPatch) {
+  const Scene scene = room_with_table();
+  const int table = scene.find_layer("table");
+  SolverState by_difference(scene, scene.solver);
+  solve(by_difference, ShootingOptions{});
+  const std::uint64_t rays_before = by_difference.stats().rays_cast;
+  correct_removal_of_the_table(by_difference);
+  const std::uint64_t difference_rays = by_difference.stats().rays_cast - rays_before;
+  SolverState by_shafts(scene, scene.solver);
+  solve(by_shafts, ShootingOptions{});
+  const std::uint64_t shaft_rays_before = by_shafts.stats().rays_cast;
+  correct_removal_of_the_table(by_shafts, false);
+  const std::uint64_t shaft_rays = by_shafts.stats().rays_cast - shaft_rays_before;
+  const SolverState everywhere = recomputed_everywhere(
+      scene, {scene.find_layer("lamp"), scene.find_layer("box")}, [&](SolverState& s) { s.remove_layer(table); });
+  expect_like_recomputed(by_difference, everywhere);
+  // Only rays that meet the table's boxes are cast, against the table alone, then the room.
+  EXPECT_LT(difference_rays, shaft_rays / 2);
+}
+
+TEST(PartialReshoot, TheLightAnAddedTableCutsMatchesRecomputingEveryPatch) {
+  const Scene with_table = room_with_table();
+  Scene before = with_table;
+  before.surfaces.resize(6);  // no table yet (its layer exists, empty)
+  ChangeSpec add;
+  add.op = "add";
+  add.added_surfaces = {with_table.surfaces[6], with_table.surfaces[7]};
+  add.added_layer_table = with_table.layers;
+  add.added_material_table = with_table.materials;
+  SolverState by_difference(before, before.solver);
+  solve(by_difference, ShootingOptions{});
+  ShootingOptions correct_only;
+  correct_only.propagate_changes = false;
+  apply_change(by_difference, add, correct_only);
+  // The table's own meshes are built whole both ways; the room's lose the light it cuts.
+  const SolverState everywhere = recomputed_everywhere(
+      before, {before.find_layer("lamp"), before.find_layer("box")},
+      [&](SolverState& s) { s.add_surfaces(add.added_surfaces, add.added_layer_table, add.added_material_table); });
+  expect_like_recomputed(by_difference, everywhere);
 }
 
 }  // namespace

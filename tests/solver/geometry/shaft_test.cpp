@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <limits>
 #include <random>
 
 namespace imrad {
@@ -83,6 +84,39 @@ TEST(Shaft, EverySampledSegmentThatMeetsTheObstacleIsFound) {
   // Both answers occur, so the loop checked something.
   EXPECT_GT(met, 100);
   EXPECT_GT(not_met, 300);
+}
+
+// One segment against a box: exact (the box's closed slabs), so it agrees with a dense
+// sampling of the segment wherever the sampling finds it inside, and its "no" is never
+// contradicted by one.
+TEST(Shaft, ASegmentMeetsABoxExactlyWhenAPointOfItIsInside) {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(-3.0, 3.0);
+  int met = 0, not_met = 0;
+  for (int trial = 0; trial < 5000; ++trial) {
+    const Box3 c = random_box(rng, 1.5);
+    const Vec3 o(u(rng), u(rng), u(rng));
+    // Aimed at a point of the box (reached at t = 1), from a third of the time not at all
+    // (random direction); stopping before or after it.
+    Vec3 d = trial % 3 == 0 ? Vec3(u(rng), u(rng), u(rng)) : Vec3(point_in(c, rng) - o);
+    if (trial % 7 == 0) d.x() = 0.0;  // parallel to a slab
+    const double t0 = 0.1, t1 = 0.2 + std::abs(u(rng)) / 2.0;
+    bool inside = false;
+    for (int i = 0; i <= 2000 && !inside; ++i) inside = c.contains(o + (t0 + (t1 - t0) * i / 2000.0) * d);
+    const bool answer = segment_meets_box(o, d, t0, t1, c);
+    if (inside) {
+      EXPECT_TRUE(answer) << trial;
+    }
+    (answer ? met : not_met) += 1;
+  }
+  EXPECT_GT(met, 1000) << met << " " << not_met;
+  EXPECT_GT(not_met, 1000) << met << " " << not_met;
+  // Through a face along an axis, stopping short of it, and an infinite reach.
+  const Box3 unit = box(0, 0, 0, 1, 1, 1);
+  EXPECT_TRUE(segment_meets_box(Vec3(0.5, 0.5, -1.0), Vec3(0, 0, 1), 0.0, 1.0, unit));
+  EXPECT_FALSE(segment_meets_box(Vec3(0.5, 0.5, -1.0), Vec3(0, 0, 1), 0.0, 0.99, unit));
+  EXPECT_TRUE(segment_meets_box(Vec3(0.5, 0.5, -1.0), Vec3(0, 0, 1), 0.0, std::numeric_limits<double>::infinity(), unit));
+  EXPECT_FALSE(segment_meets_box(Vec3(1.5, 0.5, -1.0), Vec3(0, 0, 1), 0.0, std::numeric_limits<double>::infinity(), unit));
 }
 
 }  // namespace

@@ -1,0 +1,61 @@
+#include "solver/raycast/object_shadow_caster.hpp"
+
+#include <algorithm>
+#include <array>
+#include <limits>
+#include <stdexcept>
+
+namespace imrad {
+
+ObjectShadowCaster::ObjectShadowCaster(const RayCaster& object, const RayCaster& rest,
+                                       std::vector<Box3> boxes)
+    : object_(object), rest_(rest), boxes_(std::move(boxes)) {
+  for (const Box3& b : boxes_) hull_.extend(b);
+}
+
+void ObjectShadowCaster::occluded(std::span<const ShadowRay> rays,
+                                  std::span<std::uint8_t> blocked) const {
+  constexpr std::size_t kBatch = 64;
+  std::array<ShadowRay, kBatch> batch;
+  std::array<std::size_t, kBatch> where;
+  std::array<std::uint8_t, kBatch> hit;
+  std::uint64_t cast = 0;
+  std::fill(blocked.begin(), blocked.end(), std::uint8_t{1});
+  for (std::size_t start = 0; start < rays.size(); start += kBatch) {
+    const std::size_t end = std::min(rays.size(), start + kBatch);
+    // The object's boxes first (no BVH), then the object itself, then the rest.
+    std::size_t n = 0;
+    for (std::size_t i = start; i < end; ++i) {
+      const ShadowRay& r = rays[i];
+      const auto meets = [&](const Box3& b) {
+        return segment_meets_box(r.origin, r.direction, r.t_near, r.t_far, b);
+      };
+      if (meets(hull_) && std::any_of(boxes_.begin(), boxes_.end(), meets)) {
+        batch[n] = r;
+        where[n++] = i;
+      }
+    }
+    if (n == 0) continue;
+    object_.occluded(std::span<const ShadowRay>(batch.data(), n),
+                     std::span<std::uint8_t>(hit.data(), n));
+    cast += n;
+    std::size_t m = 0;
+    for (std::size_t k = 0; k < n; ++k)
+      if (hit[k]) {
+        batch[m] = batch[k];
+        where[m++] = where[k];
+      }
+    if (m == 0) continue;
+    rest_.occluded(std::span<const ShadowRay>(batch.data(), m),
+                   std::span<std::uint8_t>(hit.data(), m));
+    cast += m;
+    for (std::size_t k = 0; k < m; ++k) blocked[where[k]] = hit[k];
+  }
+  rays_cast_.fetch_add(cast, std::memory_order_relaxed);
+}
+
+void ObjectShadowCaster::intersect(std::span<const ShadowRay>, std::span<RayHit>) const {
+  throw std::logic_error("ObjectShadowCaster answers occlusion only");
+}
+
+}  // namespace imrad

@@ -1,0 +1,142 @@
+#include "solver/shooting/shot_meshes.hpp"
+
+#include <tbb/parallel_for.h>
+
+#include <cmath>
+
+#include "solver/shooting/escape_estimate.hpp"
+#include "solver/shooting/residues.hpp"
+
+namespace imrad {
+
+std::vector<ReceiverOutcome> build_meshes(SolverState& state, const EmitterSet& sources,
+                                          double threshold,
+                                          const std::vector<double>& absolute_floor_lux,
+                                          const std::vector<char>& only, const Rebuild* rebuild,
+                                          const ThroughObject* through) {
+  const auto& receivers = state.receivers();
+  const RefinementSettings shared_refinement = state.refinement(threshold);
+  std::vector<ReceiverOutcome> outcomes(receivers.size());
+  tbb::parallel_for(std::size_t{0}, receivers.size(), [&](std::size_t i) {
+    const ReceiverSurface& r = receivers[i];
+    ReceiverOutcome& out = outcomes[i];
+    if (!r.active() || sources.empty() || (!only.empty() && !only[i])) return;
+    // What an object changes: its own visibility and culling, emitter nodes skipped where no
+    // segment meets its boxes.
+    EmitterIlluminance source(
+        sources, state.bands(), r.normal, r.pieces, r.surface_id,
+        through ? static_cast<const RayCaster&>(*through->rays) : state.rays(), state.visibility(),
+        state.gather(), out.cull, through ? through->occluders : state.occluders());
+    if (through) source.only_through(through->rays->boxes());
+    if (source.nothing_reaches()) return;
+    RefinementSettings refinement = shared_refinement;
+    if (!absolute_floor_lux.empty()) refinement.absolute_floor_lux = absolute_floor_lux[i];
+    const InteractionMesh* old = rebuild ? state.mesh(rebuild->layer, r.surface_id) : nullptr;
+    if (old != nullptr && rebuild->unchanged) {
+      const std::function<bool(const Polygon&)> unchanged = [&](const Polygon& p) {
+        return rebuild->unchanged(i, p);
+      };
+      out.mesh = std::make_unique<InteractionMesh>(rebuild_interaction_mesh(
+          *old, r.pieces, r.normal, source, refinement, out.build, unchanged));
+    } else {
+      out.mesh = std::make_unique<InteractionMesh>(
+          build_interaction_mesh(r.pieces, r.normal, source, refinement, out.build));
+    }
+    out.rays = source.shadow_rays();
+  });
+  Stats& stats = state.stats();
+  for (const ReceiverOutcome& out : outcomes) {
+    stats.skipped.culled_pairs += out.cull.culled_pairs;
+    stats.skipped.receivers_facing_away += out.cull.facing_away;
+    stats.skipped.natural_light_pairs += out.cull.natural_light;
+    stats.illuminance_evaluations += out.build.evaluations;
+    stats.rays_cast += out.rays;
+  }
+  return outcomes;
+}
+
+void update_residues_after_shot(SolverState& state, int l) {
+  const auto& receivers = state.receivers();
+  const auto& weights = state.photopic_weights();
+  tbb::parallel_for(std::size_t{0}, receivers.size(), [&](std::size_t i) {
+    const ReceiverSurface& r = receivers[i];
+    const int s = r.surface_id;
+    if (r.layer == l) {
+      for (std::size_t e = 0; e < state.layer_count(); ++e) {
+        const int ei = static_cast<int>(e);
+        state.set_residue(
+            ei, s,
+            residual_flux(state.mesh(ei, s), state.residual_mesh(ei, s), r, weights).absolute_lm);
+      }
+    } else {
+      state.set_residue(
+          l, s, residual_flux(state.mesh(l, s), state.residual_mesh(l, s), r, weights).absolute_lm);
+    }
+  });
+}
+
+double outcomes_flux_lm(const SolverState& state, const std::vector<ReceiverOutcome>& outcomes) {
+  const std::vector<double> ones(static_cast<std::size_t>(state.bands()), 1.0);
+  double received = 0.0;
+  for (const ReceiverOutcome& out : outcomes)
+    if (out.mesh) received += weighted_flux_lm(*out.mesh, ones, state.photopic_weights());
+  return received;
+}
+
+double balance_factor(SolverState& state, const EmitterSet& sources, double sent_lm,
+                      double received_lm, const EnergyConservation& conservation) {
+  Stats& stats = state.stats();
+  std::vector<EscapeEstimate> escapes(sources.surfaces.size());
+  tbb::parallel_for(std::size_t{0}, sources.surfaces.size(), [&](std::size_t k) {
+    escapes[k] =
+        estimate_escape(*sources.surfaces[k], state.rays(), state.visibility().ray_epsilon_m,
+                        100.0 * state.scene_diameter_m(), conservation.rays_per_leaf);
+  });
+  double escaped = 0.0, sent_abs = 0.0;
+  for (const EscapeEstimate& e : escapes) {
+    escaped += e.escaped_lm;
+    stats.rays_cast += e.rays;
+  }
+  for (const auto& t : sources.surfaces) sent_abs += t->abs_flux_lm;
+  auto& energy = stats.energy_lm;
+  if (std::abs(sent_lm) < 0.5 * sent_abs || received_lm * sent_lm <= 0.0) {
+    energy["renormalisations_refused"] += 1.0;
+    return 1.0;
+  }
+  const double factor = (sent_lm - escaped) / received_lm;
+  if (std::abs(factor - 1.0) > conservation.max_correction) {
+    energy["renormalisations_refused"] += 1.0;
+    return 1.0;
+  }
+  energy["renormalisation_max_percent"] =
+      std::max(energy["renormalisation_max_percent"], 100.0 * std::abs(factor - 1.0));
+  return factor;
+}
+
+double conserve_energy(SolverState& state, const EmitterSet& sources, double sent_lm,
+                       double received_lm, const EnergyConservation& conservation,
+                       std::vector<ReceiverOutcome>& outcomes) {
+  const double factor = balance_factor(state, sources, sent_lm, received_lm, conservation);
+  if (factor != 1.0)
+    for (ReceiverOutcome& out : outcomes)
+      if (out.mesh)
+        out.mesh->scale(std::vector<double>(static_cast<std::size_t>(state.bands()), factor));
+  return factor;
+}
+
+bool direct_light(const EmitterSet& sources) {
+  bool direct = !sources.luminaires.empty() || sources.natural.part != NaturalLight::Part::none;
+  for (const auto& t : sources.surfaces) direct = direct || t->luminous;
+  return direct;
+}
+
+double received_flux_lm(const SolverState& state, int l) {
+  const std::vector<double> ones(static_cast<std::size_t>(state.bands()), 1.0);
+  double received = 0.0;
+  for (const ReceiverSurface& r : state.receivers())
+    if (const InteractionMesh* m = state.mesh(l, r.surface_id))
+      received += weighted_flux_lm(*m, ones, state.photopic_weights());
+  return received;
+}
+
+}  // namespace imrad
