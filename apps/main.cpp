@@ -61,7 +61,7 @@ int main(int argc, char** argv) {
                        "correct and propagate by whole re-shoots, as the paper does (for comparisons)");
   change_cmd->add_flag("--rebuild-shadows", change.rebuild_shadows,
                        "correct remove, add and move by recomputing every patch in a shadow shaft, not by gathering "
-                      "only the light the object cuts (for comparisons)");
+                       "only the light the object cuts (for comparisons)");
   change_cmd->add_flag("--quiet", change.quiet, "no progress output");
 
   imrad::ProbeArgs probe;

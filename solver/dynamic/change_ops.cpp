@@ -82,6 +82,8 @@ int reshoot_around(SolverState& state, int l, std::span<const Box3> object, std:
   if (state.layer(l).kernel_scale() == 0.0) return reshoot(state, l);
   const ShadowShafts shafts(state, l, object);
   std::vector<char> flagged = shafts.receivers();
+  std::vector<const InteractionMesh*> before;
+  for (const ReceiverSurface& r : state.receivers()) before.push_back(state.mesh(l, r.surface_id));
   std::vector<char> whole(flagged.size(), 0);
   for (int s : added) flagged[static_cast<std::size_t>(s)] = whole[static_cast<std::size_t>(s)] = 1;
   if (options.differential_reshoots && state.layer(l).natural == NaturalLight::Part::none && !changes.empty()) {
@@ -91,9 +93,12 @@ int reshoot_around(SolverState& state, int l, std::span<const Box3> object, std:
     reshoot_receivers(state, l, flagged,
                       [&](std::size_t, const Polygon& patch) { return !shafts.may_change(patch); });
   }
+  // The meshes replaced (a receiver the object changed nothing on keeps its mesh).
   int recomputed = 0;
-  for (std::size_t i = 0; i < flagged.size(); ++i)
-    recomputed += flagged[i] && state.mesh(l, state.receivers()[i].surface_id) ? 1 : 0;
+  for (std::size_t i = 0; i < flagged.size(); ++i) {
+    const InteractionMesh* now = state.mesh(l, state.receivers()[i].surface_id);
+    recomputed += flagged[i] && now != nullptr && now != before[i] ? 1 : 0;
+  }
   return recomputed;
 }
 

@@ -45,6 +45,7 @@ bool rays_through_meet(const Box3& from, const Box3& through, const Box3& obstac
 }
 
 bool segment_meets_box(const Vec3& origin, const Vec3& direction, double t_near, double t_far, const Box3& box) {
+  if (box.isEmpty()) return false;
   double t0 = t_near, t1 = t_far;
   for (int a = 0; a < 3; ++a) {
     const double o = origin[a], d = direction[a];

@@ -1,5 +1,7 @@
 #include "solver/mesh/interaction_mesh.hpp"
 
+#include <algorithm>
+
 #include <cmath>
 
 #include "solver/geometry/polygon_split.hpp"
@@ -171,6 +173,10 @@ void InteractionMesh::scale(std::span<const double> band_factors) {
   for (std::size_t i = 0; i < values_.size(); ++i)
     values_[i] = static_cast<float>(static_cast<double>(values_[i]) *
                                     band_factors[i % static_cast<std::size_t>(bands_)]);
+}
+
+void InteractionMesh::clamp_to_non_negative() {
+  for (float& v : values_) v = std::max(v, 0.0F);
 }
 
 std::uint64_t InteractionMesh::patch_bytes() const {

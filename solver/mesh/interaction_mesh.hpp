@@ -65,6 +65,9 @@ class InteractionMesh {
   // triangles, by a centroid fan on larger patches.
   void integrate(std::span<double> out_flux_bands) const;
   void scale(std::span<const double> band_factors);
+  // Vertex values below zero set to zero (a difference subtracted from an interpolated value
+  // can undershoot where the light is all gone).
+  void clamp_to_non_negative();
 
   std::uint64_t sample_points() const { return sample_points_; }
   std::size_t leaf_count() const;

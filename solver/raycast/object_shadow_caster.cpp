@@ -7,6 +7,44 @@
 
 namespace imrad {
 
+namespace {
+
+bool meets_boxes(const ShadowRay& r, const Box3& hull, const std::vector<Box3>& boxes) {
+  const auto meets = [&](const Box3& b) {
+    return segment_meets_box(r.origin, r.direction, r.t_near, r.t_far, b);
+  };
+  return meets(hull) && std::any_of(boxes.begin(), boxes.end(), meets);
+}
+
+}  // namespace
+
+void SceneWithObjectCaster::occluded(std::span<const ShadowRay> rays,
+                                     std::span<std::uint8_t> blocked) const {
+  rest_.occluded(rays, blocked);
+  constexpr std::size_t kBatch = 64;
+  std::array<ShadowRay, kBatch> batch;
+  std::array<std::size_t, kBatch> where;
+  std::array<std::uint8_t, kBatch> hit;
+  std::size_t n = 0;
+  const auto flush = [&] {
+    object_.occluded(std::span<const ShadowRay>(batch.data(), n),
+                     std::span<std::uint8_t>(hit.data(), n));
+    for (std::size_t k = 0; k < n; ++k) blocked[where[k]] = hit[k];
+    n = 0;
+  };
+  for (std::size_t i = 0; i < rays.size(); ++i) {
+    if (blocked[i] || !meets_boxes(rays[i], hull_, boxes_)) continue;
+    batch[n] = rays[i];
+    where[n++] = i;
+    if (n == kBatch) flush();
+  }
+  if (n > 0) flush();
+}
+
+void SceneWithObjectCaster::intersect(std::span<const ShadowRay>, std::span<RayHit>) const {
+  throw std::logic_error("SceneWithObjectCaster answers occlusion only");
+}
+
 ObjectShadowCaster::ObjectShadowCaster(const RayCaster& object, const RayCaster& rest,
                                        std::vector<Box3> boxes)
     : object_(object), rest_(rest), boxes_(std::move(boxes)) {
@@ -26,12 +64,8 @@ void ObjectShadowCaster::occluded(std::span<const ShadowRay> rays,
     // The object's boxes first (no BVH), then the object itself, then the rest.
     std::size_t n = 0;
     for (std::size_t i = start; i < end; ++i) {
-      const ShadowRay& r = rays[i];
-      const auto meets = [&](const Box3& b) {
-        return segment_meets_box(r.origin, r.direction, r.t_near, r.t_far, b);
-      };
-      if (meets(hull_) && std::any_of(boxes_.begin(), boxes_.end(), meets)) {
-        batch[n] = r;
+      if (meets_boxes(rays[i], hull_, boxes_)) {
+        batch[n] = rays[i];
         where[n++] = i;
       }
     }
@@ -51,7 +85,7 @@ void ObjectShadowCaster::occluded(std::span<const ShadowRay> rays,
     cast += m;
     for (std::size_t k = 0; k < m; ++k) blocked[where[k]] = hit[k];
   }
-  rays_cast_.fetch_add(cast, std::memory_order_relaxed);
+  if (cast > 0) rays_cast_.fetch_add(cast, std::memory_order_relaxed);
 }
 
 void ObjectShadowCaster::intersect(std::span<const ShadowRay>, std::span<RayHit>) const {

@@ -12,6 +12,28 @@
 
 namespace imrad {
 
+// The scene with the object: blocked by the rest or by the object (the object's BVH only for
+// rays that meet its boxes).
+class SceneWithObjectCaster final : public RayCaster {
+ public:
+  SceneWithObjectCaster(const RayCaster& object, const RayCaster& rest,
+                        const std::vector<Box3>& boxes, const Box3& hull)
+      : object_(object), rest_(rest), boxes_(boxes), hull_(hull) {}
+  using RayCaster::intersect;
+  using RayCaster::occluded;
+  void occluded(std::span<const ShadowRay> rays, std::span<std::uint8_t> blocked) const override;
+  // Closest hits are not needed by the kernels that use it: throws std::logic_error.
+  void intersect(std::span<const ShadowRay> rays, std::span<RayHit> hits) const override;
+  std::uint64_t rays_cast() const override { return 0; }
+  std::uint64_t memory_bytes() const override { return 0; }
+
+ private:
+  const RayCaster& object_;
+  const RayCaster& rest_;
+  const std::vector<Box3>& boxes_;
+  const Box3& hull_;
+};
+
 class ObjectShadowCaster final : public RayCaster {
  public:
   // `object`: the object's surfaces alone; `rest`: the scene without the object; `boxes`
@@ -28,12 +50,18 @@ class ObjectShadowCaster final : public RayCaster {
   std::uint64_t rays_cast() const override { return rays_cast_.load(std::memory_order_relaxed); }
   std::uint64_t memory_bytes() const override { return 0; }
   std::span<const Box3> boxes() const { return boxes_; }
+  // Kernels whose sampling follows the rays' answers (visible_form_factor splits where they
+  // disagree) take the difference of two gathers instead: the scene without the object and
+  // the scene with it.
+  const RayCaster& rest() const { return rest_; }
+  const RayCaster& with_object() const { return with_object_; }
 
  private:
   const RayCaster& object_;
   const RayCaster& rest_;
   std::vector<Box3> boxes_;
   Box3 hull_;  // of the boxes
+  SceneWithObjectCaster with_object_{object_, rest_, boxes_, hull_};
   mutable std::atomic<std::uint64_t> rays_cast_{0};
 };
 

@@ -108,12 +108,19 @@ EmitterIlluminance::EmitterIlluminance(const EmitterSet& set, int bands, const V
   }
 }
 
-void EmitterIlluminance::only_through(std::span<const Box3> boxes) {
+void EmitterIlluminance::only_through(const ObjectShadowCaster& rays) {
+  through_rays_ = &rays;
+  const std::span<const Box3> boxes = rays.boxes();
+  if (boxes.empty()) {  // no object: it changes nothing
+    luminaires_.clear();
+    surfaces_.clear();
+    natural_.part = NaturalLight::Part::none;
+    return;
+  }
   // Their hull first (segments_meet_any): one test rules most nodes out.
   through_.assign(1, Box3());
   for (const Box3& b : boxes) through_.front().extend(b);
   through_.insert(through_.end(), boxes.begin(), boxes.end());
-  if (boxes.empty()) through_.clear();
   if (receiver_box_.isEmpty()) return;
   // The receiver's box grown by the vertex inset and ray offsets its points may lie off it.
   Box3 receiver = receiver_box_;
@@ -170,8 +177,18 @@ void EmitterIlluminance::gather_surface(const EmitterSurfaceTree& tree, const Ve
       ++shadow_rays_;
       if (rays_.occluded(ray)) continue;
     } else if (tree.luminous || node.vertex_exitance_bands.empty()) {
-      ff = visible_form_factor(point, normal_, node.polygon, tree.normal, rays_, visibility_, counters_);
-      if (ff <= 0.0) continue;
+      if (through_rays_ == nullptr) {
+        ff = visible_form_factor(point, normal_, node.polygon, tree.normal, rays_, visibility_, counters_);
+        if (ff <= 0.0) continue;
+      } else {
+        // Its splits follow the rays' answers: the light the object cuts is the difference of
+        // the gathers without and with it, each split as a whole gather would split it.
+        ff = visible_form_factor(point, normal_, node.polygon, tree.normal, through_rays_->rest(), visibility_,
+                                 counters_) -
+             visible_form_factor(point, normal_, node.polygon, tree.normal, through_rays_->with_object(),
+                                 visibility_, counters_);
+        if (ff == 0.0) continue;
+      }
     } else {
       gather_near_leaf(tree, node, point, out);
       continue;
@@ -215,6 +232,8 @@ void EmitterIlluminance::gather_near_leaf(const EmitterSurfaceTree& tree,
                           distance - visibility_.ray_epsilon_m};
       ++shadow_rays_;
       if (rays_.occluded(ray)) continue;
+    } else if (through_rays_ != nullptr) {
+      continue;  // touching the point: nothing can come between, with or without the object
     }
     wachspress_weights(leaf.polygon, tree.normal, c, weights);
     for (std::size_t b = 0; b < nb; ++b) {

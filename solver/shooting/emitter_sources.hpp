@@ -15,6 +15,7 @@
 #include "solver/kernels/sky_view_cache.hpp"
 #include "solver/kernels/visible_form_factor.hpp"
 #include "solver/mesh/mesh_builder.hpp"
+#include "solver/raycast/object_shadow_caster.hpp"
 #include "solver/shooting/emitter_tree.hpp"
 
 namespace imrad {
@@ -83,7 +84,8 @@ class EmitterIlluminance final : public PointIlluminance {
   // every ray to them would count as blocked.
   // Luminaires and emitter surfaces none of whose segments to the receiver can meet them are
   // dropped at once.
-  void only_through(std::span<const Box3> boxes);
+  // `rays` must be the caster the gather was built with.
+  void only_through(const ObjectShadowCaster& rays);
   bool nothing_reaches() const {
     return luminaires_.empty() && surfaces_.empty() && natural_.part == NaturalLight::Part::none;
   }
@@ -110,7 +112,8 @@ class EmitterIlluminance final : public PointIlluminance {
   SkyViewCache::Shard* sky_view_shard_ = nullptr;  // the receiver's views, when kept
   std::vector<SkyViewPiece> sky_view_;
   std::vector<std::int32_t> stack_;
-  std::vector<Box3> through_;
+  std::vector<Box3> through_;  // their hull, then the boxes; empty: a whole gather
+  const ObjectShadowCaster* through_rays_ = nullptr;
   Box3 receiver_box_;  // empty for a probe
 };
 

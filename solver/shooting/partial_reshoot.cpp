@@ -2,6 +2,7 @@
 
 #include <tbb/parallel_for.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <stdexcept>
@@ -109,6 +110,9 @@ double reshoot_difference(SolverState& state, int l, const std::vector<char>& fl
                           std::span<const ObjectChange> changes, const std::vector<char>& whole,
                           const EnergyConservation& conservation) {
   const auto start = Clock::now();
+  if (state.layer(l).natural != NaturalLight::Part::none)
+    throw std::logic_error(
+        "reshoot_difference: natural light goes through its kept sky views (reshoot_receivers)");
   const LastShot last = last_shot_at_mesh_scale(state, l, conservation);
   const auto& receivers = state.receivers();
   const double threshold = state.settings().relative_error;
@@ -147,6 +151,12 @@ double reshoot_difference(SolverState& state, int l, const std::vector<char>& fl
     for (std::size_t i = 0; i < receivers.size(); ++i)
       if (whole[i]) sums[i] = std::move(outcomes[i].mesh);
   }
+  // Light taken away from an interpolated value can undershoot where it is all gone.
+  const bool subtracted = std::any_of(changes.begin(), changes.end(),
+                                      [](const ObjectChange& c) { return c.sign < 0.0; });
+  if (subtracted)
+    for (auto& m : sums)
+      if (m) m->clamp_to_non_negative();
   std::vector<char> changed(receivers.size(), 0);
   for (std::size_t i = 0; i < receivers.size(); ++i)
     if (sums[i] || (!whole.empty() && whole[i])) {

@@ -27,7 +27,7 @@ std::vector<ReceiverOutcome> build_meshes(SolverState& state, const EmitterSet& 
         sources, state.bands(), r.normal, r.pieces, r.surface_id,
         through ? static_cast<const RayCaster&>(*through->rays) : state.rays(), state.visibility(),
         state.gather(), out.cull, through ? through->occluders : state.occluders());
-    if (through) source.only_through(through->rays->boxes());
+    if (through) source.only_through(*through->rays);
     if (source.nothing_reaches()) return;
     RefinementSettings refinement = shared_refinement;
     if (!absolute_floor_lux.empty()) refinement.absolute_floor_lux = absolute_floor_lux[i];

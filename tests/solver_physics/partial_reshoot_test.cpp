@@ -9,6 +9,7 @@
 #include <functional>
 
 #include "solver/dynamic/change_ops.hpp"
+#include "solver/geometry/rotation.hpp"
 #include "solver/shooting/partial_reshoot.hpp"
 #include "solver/shooting/residues.hpp"
 #include "tests/solver/test_scenes.hpp"
@@ -207,8 +208,58 @@ TEST(PartialReshoot, TheLightTheRemovedTableCutMatchesRecomputingEveryPatch) {
   const SolverState everywhere = recomputed_everywhere(
       scene, {scene.find_layer("lamp"), scene.find_layer("box")}, [&](SolverState& s) { s.remove_layer(table); });
   expect_like_recomputed(by_difference, everywhere);
-  // Only rays that meet the table's boxes are cast, against the table alone, then the room.
+  // Emitter nodes whose segments to a point cannot meet the table's boxes are skipped before
+  // any ray (and of the rays asked for, the caster casts only those meeting the boxes).
   EXPECT_LT(difference_rays, shaft_rays / 2);
+}
+
+// The kernel of luminous surfaces splits where its rays disagree, so the difference is taken
+// as two gathers (without and with the table), each split as a whole gather splits.
+TEST(PartialReshoot, TheLightTheRemovedTableCutFromALuminousPanelMatchesRecomputingEveryPatch) {
+  Scene scene = room_with_table();
+  scene.luminaires.clear();
+  scene.materials.push_back(Material{"panel", {0.0}, 2000.0, false, 1.0});
+  scene.layers.push_back(Layer{"panel"});
+  scene.surfaces.push_back(testing::make_surface(8, testing::rect_z(1.6, 1.2, 2.4, 1.8, 2.79, false),
+                                                 static_cast<int>(scene.layers.size() - 1),
+                                                 static_cast<int>(scene.materials.size() - 1)));
+  const int table = scene.find_layer("table");
+  SolverState by_difference(scene, scene.solver);
+  solve(by_difference, ShootingOptions{});
+  correct_removal_of_the_table(by_difference);
+  const SolverState everywhere = recomputed_everywhere(
+      scene, {scene.find_layer("panel"), scene.find_layer("box")}, [&](SolverState& s) { s.remove_layer(table); });
+  expect_like_recomputed(by_difference, everywhere);
+}
+
+TEST(PartialReshoot, TheLightAMovedTableCutsMatchesRecomputingEveryPatch) {
+  const Scene scene = room_with_table();
+  const int table = scene.find_layer("table");
+  ChangeSpec move;
+  move.op = "move";
+  move.layer = "table";
+  move.values = {0.8, 0.4, 0.0, 0.0, 0.0, 30.0};  // translate, then rotate_deg X Y Z
+  SolverState by_difference(scene, scene.solver);
+  solve(by_difference, ShootingOptions{});
+  ShootingOptions correct_only;
+  correct_only.propagate_changes = false;
+  apply_change(by_difference, move, correct_only);
+  // The same transform by hand: rotation about the origin, then the translation.
+  const Eigen::Matrix3d rotation = rotation_xyz_deg(Vec3(0.0, 0.0, 30.0));
+  const Vec3 translation(0.8, 0.4, 0.0);
+  std::vector<InputSurface> moved = {scene.surfaces[6], scene.surfaces[7]};
+  for (InputSurface& s : moved) {
+    for (Vec3& v : s.vertices) v = rotation * v + translation;
+    for (Polygon& piece : s.convex_pieces)
+      for (Vec3& v : piece) v = rotation * v + translation;
+    s.normal = (rotation * s.normal).normalized();
+  }
+  const SolverState everywhere =
+      recomputed_everywhere(scene, {scene.find_layer("lamp"), scene.find_layer("box")}, [&](SolverState& s) {
+        s.remove_layer(table);
+        s.add_surfaces(moved, scene.layers, scene.materials);
+      });
+  expect_like_recomputed(by_difference, everywhere);
 }
 
 TEST(PartialReshoot, TheLightAnAddedTableCutsMatchesRecomputingEveryPatch) {
