@@ -351,7 +351,7 @@ ChangeStats apply_change(SolverState& state, const ChangeSpec& change, const Sho
     // The layers that shot at L (have a mesh on one of its surfaces) re-shoot: the shadows
     // L cast disappear (§3.3).
     const std::vector<int> lit_it = layers_lighting(state, l);
-    const std::vector<Box3> object = surface_boxes(state, state.layer(l).surfaces);
+    const std::vector<Box3> object = merge_boxes(surface_boxes(state, state.layer(l).surfaces));
     const bool portals_change = has_portal(state, state.layer(l).surfaces);
     const std::unique_ptr<RayCaster> removed =
         make_embree_ray_caster(blocker_pieces(state, state.layer(l).surfaces, true));
@@ -396,7 +396,7 @@ ChangeStats apply_change(SolverState& state, const ChangeSpec& change, const Sho
       const std::vector<Layer> layer_table = scene.layers;
       const std::vector<Material> material_table = scene.materials;
       lit_old = layers_lighting(state, l);
-      object = surface_boxes(state, state.layer(l).surfaces);
+      object = merge_boxes(surface_boxes(state, state.layer(l).surfaces));
       portals_change = has_portal(state, state.layer(l).surfaces);
       moved_from = make_embree_ray_caster(blocker_pieces(state, state.layer(l).surfaces, true));
       state.remove_layer(l);
@@ -404,7 +404,7 @@ ChangeStats apply_change(SolverState& state, const ChangeSpec& change, const Sho
       skip.push_back(l);
     }
     const std::vector<Box3> object_from = object;  // move: where the surfaces were
-    const std::vector<Box3> object_to = surface_boxes(state, added);
+    const std::vector<Box3> object_to = merge_boxes(surface_boxes(state, added));
     object.insert(object.end(), object_to.begin(), object_to.end());
     portals_change = portals_change || has_portal(state, added);
     refresh_sky_views(state, object, portals_change);

@@ -26,6 +26,11 @@ bool moving_box_meets(const Vec3& lo0, const Vec3& lo1, const Vec3& hi0, const V
   return t0 <= t1;
 }
 
+double surface_area(const Box3& b) {
+  const Vec3 e = b.sizes();
+  return 2.0 * (e.x() * e.y() + e.y() * e.z() + e.z() * e.x());
+}
+
 }  // namespace
 
 bool segments_between_meet(const Box3& a, const Box3& b, const Box3& obstacle) {
@@ -42,6 +47,23 @@ bool rays_through_meet(const Box3& from, const Box3& through, const Box3& obstac
   return moving_box_meets(from.max(), through.min() - from.max(), from.min(),
                           through.max() - from.min(), obstacle, 1.0,
                           std::numeric_limits<double>::infinity());
+}
+
+std::vector<Box3> merge_boxes(std::vector<Box3> boxes, double tolerance) {
+  std::erase_if(boxes, [](const Box3& b) { return b.isEmpty(); });
+  for (bool merged = true; merged;) {
+    merged = false;
+    for (std::size_t i = 0; i < boxes.size() && !merged; ++i)
+      for (std::size_t j = i + 1; j < boxes.size() && !merged; ++j) {
+        const Box3 u = boxes[i].merged(boxes[j]);
+        if (surface_area(u) <= (1.0 + tolerance) * (surface_area(boxes[i]) + surface_area(boxes[j]))) {
+          boxes[i] = u;
+          boxes.erase(boxes.begin() + static_cast<std::ptrdiff_t>(j));
+          merged = true;
+        }
+      }
+  }
+  return boxes;
 }
 
 bool segment_meets_box(const Vec3& origin, const Vec3& direction, double t_near, double t_far, const Box3& box) {

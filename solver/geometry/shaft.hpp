@@ -3,6 +3,8 @@
 // (or a ray) between two boxes? Exact for the boxes: the convex hull of boxes A and B is the
 // union over t in [0, 1] of the boxes (1 − t) A + t B, whose bounds are linear in t, so the
 // test is an intersection of intervals of t. A false answer proves no segment is cut.
+#include <vector>
+
 #include "solver/geometry/vec.hpp"
 
 namespace imrad {
@@ -19,6 +21,13 @@ bool rays_through_meet(const Box3& from, const Box3& through, const Box3& obstac
 // Whether a ray from a point of `from` along `direction` can pass through `obstacle` (a
 // parallel beam: the sun).
 bool rays_along_meet(const Box3& from, const Vec3& direction, const Box3& obstacle);
+
+// Boxes merged, two at a time, where the union's surface area is within `tolerance` of the
+// two boxes' together: the faces of a box-shaped object become its box (a segment crossing
+// the union between them would cross a face anyway), while boxes apart or crossing (a table
+// top and its legs, two bars of a cross) stay apart. Fewer boxes to test, every test still
+// conservative (the union holds both).
+std::vector<Box3> merge_boxes(std::vector<Box3> boxes, double tolerance = 0.05);
 
 // Whether the open segment origin + t·direction, t in (t_near, t_far), meets `box` (the
 // slabs' intervals of t intersected; t_far may be infinite).

@@ -215,6 +215,9 @@ void EmitterIlluminance::gather_near_leaf(const EmitterSurfaceTree& tree,
   while (!pieces.empty()) {
     Piece piece = std::move(pieces.back());
     pieces.pop_back();
+    // A gather through an object: a piece none of whose segments to the point meet its boxes
+    // sends nothing through it, nor do its halves.
+    if (!through_.empty() && !segments_meet_any(piece.polygon, point, through_)) continue;
     const Vec3 c = polygon_centroid(piece.polygon);
     const Vec3 to_piece = c - point;
     const double distance = to_piece.norm();

@@ -5,8 +5,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <limits>
 #include <random>
+#include <vector>
 
 namespace imrad {
 namespace {
@@ -117,6 +119,43 @@ TEST(Shaft, ASegmentMeetsABoxExactlyWhenAPointOfItIsInside) {
   EXPECT_FALSE(segment_meets_box(Vec3(0.5, 0.5, -1.0), Vec3(0, 0, 1), 0.0, 0.99, unit));
   EXPECT_TRUE(segment_meets_box(Vec3(0.5, 0.5, -1.0), Vec3(0, 0, 1), 0.0, std::numeric_limits<double>::infinity(), unit));
   EXPECT_FALSE(segment_meets_box(Vec3(1.5, 0.5, -1.0), Vec3(0, 0, 1), 0.0, std::numeric_limits<double>::infinity(), unit));
+}
+
+// The boxes of a cuboid's six faces (each flat, grown by a margin).
+std::vector<Box3> face_boxes(const Vec3& lo, const Vec3& hi, double margin) {
+  std::vector<Box3> out;
+  for (int axis = 0; axis < 3; ++axis)
+    for (const double at : {lo[axis], hi[axis]}) {
+      Vec3 a = lo, b = hi;
+      a[axis] = b[axis] = at;
+      Box3 face(a, b);
+      face.min().array() -= margin;
+      face.max().array() += margin;
+      out.push_back(face);
+    }
+  return out;
+}
+
+TEST(Shaft, TheFacesOfEachBoxOfATableMergeIntoThatBoxAndTheBoxesStayApart) {
+  const double margin = 1e-4;
+  // A top and four legs, as the data scenes' tables are made.
+  std::vector<Box3> faces = face_boxes(Vec3(0.0, 0.0, 0.72), Vec3(1.6, 0.8, 0.76), margin);
+  for (const Vec3& corner : {Vec3(0.0, 0.0, 0.0), Vec3(1.55, 0.0, 0.0), Vec3(0.0, 0.75, 0.0), Vec3(1.55, 0.75, 0.0)})
+    for (const Box3& f : face_boxes(corner, corner + Vec3(0.05, 0.05, 0.72), margin)) faces.push_back(f);
+  ASSERT_EQ(faces.size(), 30u);
+  const std::vector<Box3> merged = merge_boxes(faces);
+  ASSERT_EQ(merged.size(), 5u);
+  // Each is one piece's box (to the margin), and every face lies in one of them.
+  const Box3 top(Vec3(0.0, 0.0, 0.72), Vec3(1.6, 0.8, 0.76));
+  EXPECT_TRUE(std::any_of(merged.begin(), merged.end(), [&](const Box3& b) {
+    return (b.min() - top.min()).cwiseAbs().maxCoeff() <= 1.01 * margin &&
+           (b.max() - top.max()).cwiseAbs().maxCoeff() <= 1.01 * margin;
+  }));
+  for (const Box3& f : faces)
+    EXPECT_TRUE(std::any_of(merged.begin(), merged.end(), [&](const Box3& b) { return b.contains(f); }));
+  // Two bars crossing stay two boxes: their union is mostly empty.
+  const std::vector<Box3> cross = {box(0, 0.95, 0, 2, 1.05, 0.1), box(0.95, 0, 0, 1.05, 2, 0.1)};
+  EXPECT_EQ(merge_boxes(cross).size(), 2u);
 }
 
 }  // namespace
