@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
+#include <numbers>
 #include <stdexcept>
 
 #include "solver/dynamic/shadow_shafts.hpp"
@@ -145,6 +147,37 @@ void refresh_sky_views(SolverState& state, std::span<const Box3> object, bool po
     rays[i] = counters.sky_rays;
   });
   for (std::uint64_t n : rays) state.stats().rays_cast += n;
+}
+
+// Of `surfaces`, those whose back the object (`object`: a caster of its surfaces alone) does
+// not close: rays leaving the back of each piece's centre (straight, and tilted 60° six ways)
+// that all meet the object mean a box's face; one that gets away, a lone panel, whose back
+// the rest of the scene may light.
+std::vector<int> surfaces_with_open_backs(const SolverState& state, std::span<const int> surfaces,
+                                          const RayCaster& object) {
+  std::vector<int> out;
+  const double offset_m = 10.0 * state.visibility().ray_epsilon_m;
+  const double far_m = 100.0 * state.scene_diameter_m();
+  for (int s : surfaces) {
+    const ReceiverSurface& r = state.receivers()[static_cast<std::size_t>(s)];
+    if (!r.active()) continue;
+    const Vec3 back = -r.normal;
+    const Vec3 u = back.unitOrthogonal(), v = back.cross(u);
+    std::vector<ShadowRay> rays;
+    for (const Polygon& piece : r.pieces) {
+      const Vec3 origin = polygon_centroid(piece) + offset_m * back;
+      rays.push_back(ShadowRay{origin, back, 0.0, far_m});
+      for (int k = 0; k < 6; ++k) {
+        const double phi = k * std::numbers::pi / 3.0;
+        const Vec3 d = 0.5 * back + 0.866 * (std::cos(phi) * u + std::sin(phi) * v);
+        rays.push_back(ShadowRay{origin, d.normalized(), 0.0, far_m});
+      }
+    }
+    std::vector<std::uint8_t> blocked(rays.size(), 0);
+    object.occluded(rays, blocked);
+    if (std::any_of(blocked.begin(), blocked.end(), [](std::uint8_t b) { return b == 0; })) out.push_back(s);
+  }
+  return out;
 }
 
 // The layers other than l whose light l received (a mesh of some light on one of its
@@ -350,11 +383,22 @@ ChangeStats apply_change(SolverState& state, const ChangeSpec& change, const Sho
     if (l < 0) throw std::invalid_argument("no layer '" + change.layer + "'");
     // The layers that shot at L (have a mesh on one of its surfaces) re-shoot: the shadows
     // L cast disappear (§3.3).
-    const std::vector<int> lit_it = layers_lighting(state, l);
+    std::vector<int> lit_it = layers_lighting(state, l);
     const std::vector<Box3> object = merge_boxes(surface_boxes(state, state.layer(l).surfaces));
     const bool portals_change = has_portal(state, state.layer(l).surfaces);
     const std::unique_ptr<RayCaster> removed =
         make_embree_ray_caster(blocker_pieces(state, state.layer(l).surfaces, true));
+    // A one-sided surface receives on its front only: a layer that lit only its back has no
+    // mesh on it, yet shadowed what lay beyond. Where the object does not close its surfaces'
+    // backs, the layers whose light reaches a back re-shoot too.
+    const std::vector<int> open_backs = surfaces_with_open_backs(state, state.layer(l).surfaces, *removed);
+    if (!open_backs.empty())
+      for (std::size_t e = 0; e < state.layer_count(); ++e) {
+        const int ei = static_cast<int>(e);
+        if (ei == l || state.layer(ei).shots == 0 || std::find(lit_it.begin(), lit_it.end(), ei) != lit_it.end())
+          continue;
+        if (layer_reaches(state, ei, open_backs, true)) lit_it.push_back(ei);
+      }
     state.remove_layer(l);
     refresh_sky_views(state, object, portals_change);
     // The light the layer's surfaces cut and nothing else does comes back (the scene now is

@@ -155,7 +155,7 @@ double shoot_layer_delta(SolverState& state, int l, double threshold, const Ener
   return seconds_since(start);
 }
 
-bool layer_reaches(const SolverState& state, int l, std::span<const int> surfaces) {
+bool layer_reaches(const SolverState& state, int l, std::span<const int> surfaces, bool back_only) {
   const EmitterSet sources = state.emitter_set(l, true);
   if (sources.empty()) return false;
   for (int s : surfaces) {
@@ -177,7 +177,7 @@ bool layer_reaches(const SolverState& state, int l, std::span<const int> surface
       build_interaction_mesh(pieces, normal, recorder, state.refinement(1e9), counters);
       return recorder.lit;
     };
-    if (reaches(r.normal, r.pieces) || reaches(-r.normal, back)) return true;
+    if ((!back_only && reaches(r.normal, r.pieces)) || reaches(-r.normal, back)) return true;
   }
   return false;
 }

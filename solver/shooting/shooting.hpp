@@ -91,8 +91,10 @@ double shoot_layer_delta(SolverState& state, int l, double threshold,
 // Dynamic change "add" (paper §3.3): whether any light of layer `l` reaches one of `surfaces`,
 // on either side (the paper's "layers which effectively view the added object", which
 // generate an IM(l,object); a surface also shadows the light that reaches its back): the
-// shot's culling, then the layer's illuminance at the points of an unrefined mesh.
-bool layer_reaches(const SolverState& state, int l, std::span<const int> surfaces);
+// shot's culling, then the layer's illuminance at the points of an unrefined mesh. With
+// `back_only`, only their backs (remove: a layer that lit only the back of a one-sided
+// surface has no mesh on it, yet shadowed what lay beyond).
+bool layer_reaches(const SolverState& state, int l, std::span<const int> surfaces, bool back_only = false);
 
 // Runs the loop to convergence (or max_iterations) and fills stats (iterations, ratio, wall
 // times, meshes, memory, energy).

@@ -220,6 +220,28 @@ ChangeSpec add_table_change() {
   return c;
 }
 
+// A one-sided partition facing the lamp's half of the room; a second lamp, in its own layer,
+// lights only its back (no mesh of it on the partition). Removed, that lamp's light reaches the
+// floor beyond: the lamp must re-shoot though the partition's meshes never showed it.
+TEST(DynamicChanges, RemoveReshootsALayerThatLitOnlyTheBackOfAOneSidedSurface) {
+  Scene before = testing::grey_scene();
+  before.materials = {Material{"wall", {0.5}, 0.0, false, 1.0}, Material{"wood", {0.4}, 0.0, false, 1.0}};
+  testing::add_inward_box(before, 4.0, 3.0, 2.8, false);  // layer "box"
+  before.layers.push_back(Layer{"partition"});
+  before.surfaces.push_back(testing::make_surface(
+      6, {Vec3(2.0, 0.5, 0.0), Vec3(2.0, 2.5, 0.0), Vec3(2.0, 2.5, 2.0), Vec3(2.0, 0.5, 2.0)},
+      static_cast<int>(before.layers.size() - 1), 1));  // facing +x
+  before.solver.convergence = 2e-3;
+  testing::add_isotropic(before, Vec3(3.0, 1.5, 2.5), 300.0, "lamp");
+  testing::add_isotropic(before, Vec3(1.0, 1.5, 1.0), 300.0, "behind");
+  Scene after = before;
+  after.surfaces.resize(6);
+  ChangeSpec c;
+  c.op = "remove";
+  c.layer = "partition";
+  expect_matches_scratch(before, after, c, false);
+}
+
 TEST(DynamicChanges, AddCastsItsShadowAndMatchesScratch) {
   Scene before = office();
   before.surfaces.resize(6);  // no table yet (its layer exists, empty)
