@@ -84,6 +84,22 @@ bool segment_meets_box(const Vec3& origin, const Vec3& direction, double t_near,
   return true;
 }
 
+BoxSet::BoxSet(std::vector<Box3> boxes) : boxes_(std::move(boxes)) {
+  for (const Box3& b : boxes_) hull_.extend(b);
+}
+
+bool BoxSet::segment_meets(const Vec3& origin, const Vec3& direction, double t_near, double t_far) const {
+  if (!segment_meets_box(origin, direction, t_near, t_far, hull_)) return false;
+  return std::any_of(boxes_.begin(), boxes_.end(),
+                     [&](const Box3& b) { return segment_meets_box(origin, direction, t_near, t_far, b); });
+}
+
+bool BoxSet::segments_between_meet(const Box3& a, const Box3& b) const {
+  if (!imrad::segments_between_meet(a, b, hull_)) return false;
+  return std::any_of(boxes_.begin(), boxes_.end(),
+                     [&](const Box3& o) { return imrad::segments_between_meet(a, b, o); });
+}
+
 bool rays_along_meet(const Box3& from, const Vec3& direction, const Box3& obstacle) {
   if (from.isEmpty() || obstacle.isEmpty()) return false;
   return moving_box_meets(from.min(), direction, from.max(), direction, obstacle, 0.0,

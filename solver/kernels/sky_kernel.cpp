@@ -142,16 +142,11 @@ void retrace_sky_view(const Vec3& point, const RayCaster& rays, const SkySamplin
   std::vector<std::size_t> cast;  // indices into view of the rays in batch
   batch.reserve(view.size());
   cast.reserve(view.size());
-  Box3 hull;  // of the changed boxes: a ray that misses it misses them all
-  for (const Box3& box : changed) hull.extend(box);
+  const BoxSet boxes({changed.begin(), changed.end()});
   constexpr double kFar = std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i < view.size(); ++i) {
     const Vec3 direction = sky_view_direction(view[i]);
-    const bool may_change =
-        changed.empty() || (segment_meets_box(point, direction, 0.0, kFar, hull) &&
-                            std::any_of(changed.begin(), changed.end(), [&](const Box3& box) {
-                              return segment_meets_box(point, direction, 0.0, kFar, box);
-                            }));
+    const bool may_change = changed.empty() || boxes.segment_meets(point, direction, 0.0, kFar);
     if (!may_change) continue;
     batch.push_back(ShadowRay{point, direction, settings.ray_epsilon_m, settings.ray_far_m});
     cast.push_back(i);

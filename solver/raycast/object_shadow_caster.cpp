@@ -7,17 +7,6 @@
 
 namespace imrad {
 
-namespace {
-
-bool meets_boxes(const ShadowRay& r, const Box3& hull, const std::vector<Box3>& boxes) {
-  const auto meets = [&](const Box3& b) {
-    return segment_meets_box(r.origin, r.direction, r.t_near, r.t_far, b);
-  };
-  return meets(hull) && std::any_of(boxes.begin(), boxes.end(), meets);
-}
-
-}  // namespace
-
 void SceneWithObjectCaster::occluded(std::span<const ShadowRay> rays,
                                      std::span<std::uint8_t> blocked) const {
   rest_.occluded(rays, blocked);
@@ -33,7 +22,9 @@ void SceneWithObjectCaster::occluded(std::span<const ShadowRay> rays,
     n = 0;
   };
   for (std::size_t i = 0; i < rays.size(); ++i) {
-    if (blocked[i] || !meets_boxes(rays[i], hull_, boxes_)) continue;
+    if (blocked[i] ||
+        !boxes_.segment_meets(rays[i].origin, rays[i].direction, rays[i].t_near, rays[i].t_far))
+      continue;
     batch[n] = rays[i];
     where[n++] = i;
     if (n == kBatch) flush();
@@ -47,9 +38,7 @@ void SceneWithObjectCaster::intersect(std::span<const ShadowRay>, std::span<RayH
 
 ObjectShadowCaster::ObjectShadowCaster(const RayCaster& object, const RayCaster& rest,
                                        std::vector<Box3> boxes)
-    : object_(object), rest_(rest), boxes_(std::move(boxes)) {
-  for (const Box3& b : boxes_) hull_.extend(b);
-}
+    : object_(object), rest_(rest), boxes_(std::move(boxes)) {}
 
 void ObjectShadowCaster::occluded(std::span<const ShadowRay> rays,
                                   std::span<std::uint8_t> blocked) const {
@@ -64,7 +53,7 @@ void ObjectShadowCaster::occluded(std::span<const ShadowRay> rays,
     // The object's boxes first (no BVH), then the object itself, then the rest.
     std::size_t n = 0;
     for (std::size_t i = start; i < end; ++i) {
-      if (meets_boxes(rays[i], hull_, boxes_)) {
+      if (boxes_.segment_meets(rays[i].origin, rays[i].direction, rays[i].t_near, rays[i].t_far)) {
         batch[n] = rays[i];
         where[n++] = i;
       }

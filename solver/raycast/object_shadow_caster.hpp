@@ -16,9 +16,8 @@ namespace imrad {
 // rays that meet its boxes).
 class SceneWithObjectCaster final : public RayCaster {
  public:
-  SceneWithObjectCaster(const RayCaster& object, const RayCaster& rest,
-                        const std::vector<Box3>& boxes, const Box3& hull)
-      : object_(object), rest_(rest), boxes_(boxes), hull_(hull) {}
+  SceneWithObjectCaster(const RayCaster& object, const RayCaster& rest, const BoxSet& boxes)
+      : object_(object), rest_(rest), boxes_(boxes) {}
   using RayCaster::intersect;
   using RayCaster::occluded;
   void occluded(std::span<const ShadowRay> rays, std::span<std::uint8_t> blocked) const override;
@@ -30,8 +29,7 @@ class SceneWithObjectCaster final : public RayCaster {
  private:
   const RayCaster& object_;
   const RayCaster& rest_;
-  const std::vector<Box3>& boxes_;
-  const Box3& hull_;
+  const BoxSet& boxes_;
 };
 
 class ObjectShadowCaster final : public RayCaster {
@@ -49,7 +47,7 @@ class ObjectShadowCaster final : public RayCaster {
   // Rays cast against either BVH (one ray tested against both counts twice).
   std::uint64_t rays_cast() const override { return rays_cast_.load(std::memory_order_relaxed); }
   std::uint64_t memory_bytes() const override { return 0; }
-  std::span<const Box3> boxes() const { return boxes_; }
+  const BoxSet& boxes() const { return boxes_; }
   // Kernels whose sampling follows the rays' answers (visible_form_factor splits where they
   // disagree) take the difference of two gathers instead: the scene without the object and
   // the scene with it.
@@ -59,9 +57,8 @@ class ObjectShadowCaster final : public RayCaster {
  private:
   const RayCaster& object_;
   const RayCaster& rest_;
-  std::vector<Box3> boxes_;
-  Box3 hull_;  // of the boxes
-  SceneWithObjectCaster with_object_{object_, rest_, boxes_, hull_};
+  BoxSet boxes_;
+  SceneWithObjectCaster with_object_{object_, rest_, boxes_};
   mutable std::atomic<std::uint64_t> rays_cast_{0};
 };
 

@@ -17,15 +17,10 @@ bool all_behind(const std::vector<Polygon>& pieces, const Vec3& plane_point, con
 }
 
 // Whether a segment from the point to the polygon can meet one of the boxes.
-// `boxes` begins with their hull.
-bool segments_meet_any(const Polygon& polygon, const Vec3& point, const std::vector<Box3>& boxes) {
+bool segments_meet_any(const Polygon& polygon, const Vec3& point, const BoxSet& boxes) {
   Box3 node;
   for (const Vec3& v : polygon) node.extend(v);
-  const Box3 at(point, point);
-  if (!segments_between_meet(node, at, boxes.front())) return false;
-  for (std::size_t k = 1; k < boxes.size(); ++k)
-    if (segments_between_meet(node, at, boxes[k])) return true;
-  return false;
+  return boxes.segments_between_meet(node, Box3(point, point));
 }
 
 }  // namespace
@@ -110,37 +105,27 @@ EmitterIlluminance::EmitterIlluminance(const EmitterSet& set, int bands, const V
 
 void EmitterIlluminance::only_through(const ObjectShadowCaster& rays) {
   through_rays_ = &rays;
-  const std::span<const Box3> boxes = rays.boxes();
+  const BoxSet& boxes = rays.boxes();
   if (boxes.empty()) {  // no object: it changes nothing
     luminaires_.clear();
     surfaces_.clear();
     natural_.part = NaturalLight::Part::none;
     return;
   }
-  // Their hull first (segments_meet_any): one test rules most nodes out.
-  through_.assign(1, Box3());
-  for (const Box3& b : boxes) through_.front().extend(b);
-  through_.insert(through_.end(), boxes.begin(), boxes.end());
   if (receiver_box_.isEmpty()) return;
   // The receiver's box grown by the vertex inset and ray offsets its points may lie off it.
   Box3 receiver = receiver_box_;
   const double margin_m = 4.0 * visibility_.ray_epsilon_m + 1e-4;
   receiver.min().array() -= margin_m;
   receiver.max().array() += margin_m;
-  const auto meets = [&](const Box3& emitter) {
-    if (!segments_between_meet(emitter, receiver, through_.front())) return false;
-    for (std::size_t k = 1; k < through_.size(); ++k)
-      if (segments_between_meet(emitter, receiver, through_[k])) return true;
-    return false;
-  };
   std::erase_if(luminaires_, [&](const LuminaireEmitter* l) {
-    return !meets(Box3(l->luminaire.position, l->luminaire.position));
+    return !boxes.segments_between_meet(Box3(l->luminaire.position, l->luminaire.position), receiver);
   });
   std::erase_if(surfaces_, [&](const EmitterSurfaceTree* t) {
     Box3 emitter;
     for (const Polygon& p : t->pieces)
       for (const Vec3& v : p) emitter.extend(v);
-    return !meets(emitter);
+    return !boxes.segments_between_meet(emitter, receiver);
   });
 }
 
@@ -155,7 +140,7 @@ void EmitterIlluminance::gather_surface(const EmitterSurfaceTree& tree, const Ve
     const EmitterTreeNode& node = tree.nodes[static_cast<std::size_t>(stack_.back())];
     stack_.pop_back();
     if (node.abs_exitance_lm_m2 <= 0.0) continue;
-    if (!through_.empty() && !segments_meet_any(node.polygon, point, through_)) continue;
+    if (through_rays_ != nullptr && !segments_meet_any(node.polygon, point, through_rays_->boxes())) continue;
     const Vec3 to_node = node.centroid - point;
     const double distance = to_node.norm();
     const bool far = node.diameter_m < gather_.far_ratio * distance;
@@ -217,7 +202,7 @@ void EmitterIlluminance::gather_near_leaf(const EmitterSurfaceTree& tree,
     pieces.pop_back();
     // A gather through an object: a piece none of whose segments to the point meet its boxes
     // sends nothing through it, nor do its halves.
-    if (!through_.empty() && !segments_meet_any(piece.polygon, point, through_)) continue;
+    if (through_rays_ != nullptr && !segments_meet_any(piece.polygon, point, through_rays_->boxes())) continue;
     const Vec3 c = polygon_centroid(piece.polygon);
     const Vec3 to_piece = c - point;
     const double distance = to_piece.norm();

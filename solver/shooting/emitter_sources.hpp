@@ -112,8 +112,7 @@ class EmitterIlluminance final : public PointIlluminance {
   SkyViewCache::Shard* sky_view_shard_ = nullptr;  // the receiver's views, when kept
   std::vector<SkyViewPiece> sky_view_;
   std::vector<std::int32_t> stack_;
-  std::vector<Box3> through_;  // their hull, then the boxes; empty: a whole gather
-  const ObjectShadowCaster* through_rays_ = nullptr;
+  const ObjectShadowCaster* through_rays_ = nullptr;  // null: a whole gather
   Box3 receiver_box_;  // empty for a probe
 };
 
