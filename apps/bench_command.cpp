@@ -1,6 +1,6 @@
 // imrad bench: sweeps the refinement threshold for each method, measures every run against a
 // path-traced reference at points on the surfaces and on the calculation grids, and writes
-// bench.csv, the time-against-error plot and the ratios at equal error (docs/benchmark.md).
+// bench.csv, the time-against-error plot and the ratios at equal error (docs/maintainer/benchmark.md).
 #include <fmt/core.h>
 #include <tbb/global_control.h>
 
@@ -18,7 +18,7 @@
 #include "io/output/process_memory.hpp"
 #include "io/scene/scene_loader.hpp"
 #include "solver/analysis/surface_points.hpp"
-#include "solver/grid_results.hpp"
+#include "solver/results/grid_results.hpp"
 #include "solver/reference/path_tracer.hpp"
 #include "solver/shooting/shooting.hpp"
 #include "viz/bench_plot.hpp"
@@ -26,7 +26,7 @@
 namespace imrad {
 
 std::unique_ptr<tbb::global_control> limit_threads(int threads);
-void solve_with_method(SolverState& state, const ShootingOptions& options);
+void solve_with_method(ImState& state, const ShootingOptions& options);
 
 namespace {
 
@@ -148,7 +148,7 @@ int run_bench(const BenchArgs& args) {
   ReferencePoints points;
   std::vector<double> reference, reference_stderr;
   {
-    const SolverState base(scene, base_settings);
+    const PreparedScene base(scene, base_settings);
     points.surface = surface_points(base, args.surface_points);
     for (const GridSpec& g : scene.grids) {
       const std::vector<ProbePoint> gp = grid_points(g);
@@ -202,7 +202,7 @@ int run_bench(const BenchArgs& args) {
       const bool peak_reset = reset_peak_rss();
       const auto start = std::chrono::steady_clock::now();
       {
-        SolverState state(scene, settings);
+        ImState state(scene, settings);
         state.set_keep_sky_views(false);  // nothing changes after a bench solve
         ShootingOptions options;
         solve_with_method(state, options);

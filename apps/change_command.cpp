@@ -11,6 +11,7 @@
 #include "apps/commands.hpp"
 #include "apps/output_files.hpp"
 #include "apps/progress_printer.hpp"
+#include "io/output/output_layout.hpp"
 #include "io/output/process_memory.hpp"
 #include "io/output/stats_writer.hpp"
 #include "io/scene/change_parser.hpp"
@@ -35,16 +36,16 @@ int run_change(const ChangeArgs& args) {
   auto threads = limit_threads(args.threads.value_or(0));
   LoadedState loaded = load_state(args.state, args.threads);
   const double load_s = seconds_since(start);
-  if (!args.threads && loaded.state->settings().threads > 0) {
+  if (!args.threads && loaded.state->prepared().settings().threads > 0) {
     threads.reset();
-    threads = limit_threads(loaded.state->settings().threads);
+    threads = limit_threads(loaded.state->prepared().settings().threads);
   }
   // Validated as the next entry of the scene's "changes" after those the state has seen.
   // Relative paths in it resolve against the scene's folder, as in the scene's own list.
-  const ChangeSpec change = parse_change(args.op, "--op", *loaded.scene, loaded.changes,
+  const Change change = parse_change(args.op, "--op", *loaded.scene, loaded.changes,
                                          std::filesystem::path(loaded.scene->source_path).parent_path());
 
-  SolverState& state = *loaded.state;
+  ImState& state = *loaded.state;
   state.stats().wall_s["load_state"] = load_s;
   const std::filesystem::path out(args.out_dir);
   OutputFolder folder(out);
@@ -61,7 +62,7 @@ int run_change(const ChangeArgs& args) {
   stats.wall_s["write"] = seconds_since(write_start);
   stats.wall_s["total"] = seconds_since(start);  // of this command
   stats.peak_rss_bytes = peak_rss_bytes();
-  write_stats(stats, out / "stats.json");
+  write_stats(stats, OutputLayout(out).stats());
   if (!failure.empty()) {
     std::fprintf(stderr, "imrad: solver failure: %s\n", failure.c_str());
     return 1;
@@ -73,7 +74,7 @@ int run_change(const ChangeArgs& args) {
   }
   const ChangeStats& cs = stats.changes.back();
   printer.message(fmt::format("{}: correction {:.3f} s, propagation {:.3f} s after loading {:.3f} s -> {}",
-                              change.op, cs.correction_s, cs.propagation_s, load_s, out.string()));
+                              op_name(change.op), cs.correction_s, cs.propagation_s, load_s, out.string()));
   return 0;
 }
 

@@ -6,8 +6,8 @@
 namespace imrad {
 
 int run_check(const std::string& scene_path) {
-  const Scene scene = load_scene(scene_path);  // throws InputError on the first problem
-  std::cout << summarize_scene(scene);
+  const SceneFile file = load_scene_file(scene_path);  // throws InputError on the first problem
+  std::cout << summarize_scene(file.scene, file.changes.size());
   std::cout << "ok: " << scene_path << " is valid\n";
   return 0;
 }

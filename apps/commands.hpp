@@ -2,19 +2,19 @@
 // The imrad sub-commands. Each returns the process exit status (0 ok, 1 solver failure,
 // 2 bad input); InputError escapes to main, which prints it and returns 2.
 #include <cstdint>
+#include <map>
 #include <optional>
 #include <string>
 
+#include "solver/dynamic/change.hpp"
 #include "solver/scene/scene.hpp"
 
 namespace imrad {
 
+// The solver settings given on the command line (the table's entries with an option), as
+// text checked by the option's validator; apply() sets them over the scene's.
 struct SolverOverrides {
-  std::optional<std::string> method;
-  std::optional<std::string> hr_criterion;
-  std::optional<double> relative_error;
-  std::optional<double> convergence;
-  std::optional<int> threads;
+  std::map<std::string, std::optional<std::string>> given;  // by scene key
   void apply(SolverSettings& settings) const;
 };
 
@@ -52,16 +52,16 @@ int run_solve(const SolveArgs& args);
 
 class ProgressPrinter;
 class OutputFolder;
-class SolverState;
+class ImState;
 struct ShootingOptions;
 // Applies the scene's changes in order (writing a time step after each when `folder` is
 // given); returns an empty string, or the one-line reason a change could not be applied.
-std::string apply_changes(SolverState& state, const std::vector<ChangeSpec>& changes,
+std::string apply_changes(ImState& state, const std::vector<Change>& changes,
                           const ShootingOptions& options, ProgressPrinter& printer,
                           OutputFolder* folder);
 int run_probe(const ProbeArgs& args);
 
-// imrad reference: path-traced illuminance at probe points (docs/reference.md).
+// imrad reference: path-traced illuminance at probe points (docs/maintainer/reference.md).
 struct ReferenceArgs {
   std::string scene, points, out_csv;
   std::optional<int> samples;        // default: kDefaultReferenceSamples
@@ -75,7 +75,7 @@ int run_reference(const ReferenceArgs& args);
 int run_change(const ChangeArgs& args);
 
 // imrad bench SCENE -o DIR: threshold sweep per method against the path-traced reference
-// (apps/bench_command.cpp, docs/benchmark.md).
+// (apps/bench_command.cpp, docs/maintainer/benchmark.md).
 struct BenchArgs {
   std::string scene, out_dir;
   std::string methods = "im,hr";

@@ -2,24 +2,46 @@
 // codes (SPEC.md §3): 0 success, 1 solver failure, 2 bad input or usage.
 #include <CLI/CLI.hpp>
 
+#include <cmath>
 #include <iostream>
+#include <optional>
 
 #include "apps/commands.hpp"
 #include "apps/view_command.hpp"
 #include "io/input_error.hpp"
+#include "solver/scene/solver_settings_table.hpp"
 
 namespace {
 
+// The options of the solver settings table (solver/scene/solver_settings_table.hpp) that have
+// one, checked as the scene's keys are.
 void add_solver_options(CLI::App* cmd, imrad::SolverOverrides& o) {
-  cmd->add_option("--method", o.method, "im (interaction meshes) or hr (hierarchical radiosity)")
-      ->check(CLI::IsMember({"im", "hr"}));
-  cmd->add_option("--hr-criterion", o.hr_criterion, "HR refinement: bf (default) or illuminance")
-      ->check(CLI::IsMember({"bf", "illuminance"}));
-  cmd->add_option("--relative-error", o.relative_error, "refinement threshold (0..1)")
-      ->check(CLI::Range(1e-6, 0.999999));
-  cmd->add_option("--convergence", o.convergence, "stop when residue / source flux is below")
-      ->check(CLI::Range(1e-9, 0.999999));
-  cmd->add_option("--threads", o.threads, "worker threads, 0 = all cores")->check(CLI::NonNegativeNumber);
+  for (const imrad::SolverSettingInfo& info : imrad::solver_setting_table()) {
+    if (info.cli.empty()) continue;
+    std::optional<std::string>& slot = o.given[std::string(info.key)];
+    CLI::Option* option = cmd->add_option(std::string(info.cli), slot, std::string(info.description));
+    if (info.is_text()) {
+      option->check(CLI::IsMember(std::vector<std::string>(info.choices.begin(), info.choices.end())));
+      continue;
+    }
+    const bool integer = info.is_integer();
+    option->type_name(integer ? "INT" : "FLOAT");
+    option->check(CLI::Validator(
+        [range = info.range, integer](std::string& text) -> std::string {
+          double x = 0.0;
+          std::size_t used = 0;
+          try {
+            x = std::stod(text, &used);
+          } catch (const std::exception&) {
+            used = 0;
+          }
+          if (used != text.size() || !range.contains(x) || (integer && std::floor(x) != x))
+            return "expected " + std::string(integer ? "an integer" : "a number") + " " +
+                   imrad::describe_setting_range(range);
+          return {};
+        },
+        ""));
+  }
 }
 
 }  // namespace

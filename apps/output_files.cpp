@@ -1,22 +1,20 @@
 #include "apps/output_files.hpp"
 
-#include <fmt/core.h>
-
 #include <chrono>
 
-#include "io/output/exr_writer.hpp"
+#include "io/vtk/exr_writer.hpp"
 #include "io/output/table_writer.hpp"
-#include "io/output/vtk_writer.hpp"
-#include "solver/grid_results.hpp"
-#include "solver/results_builder.hpp"
+#include "io/vtk/vtk_writer.hpp"
+#include "solver/results/grid_results.hpp"
+#include "solver/results/results_builder.hpp"
 
 namespace imrad {
 
-OutputFolder::OutputFolder(std::filesystem::path dir) : dir_(std::move(dir)) {
-  std::filesystem::create_directories(dir_ / "steps");
+OutputFolder::OutputFolder(std::filesystem::path dir) : layout_(std::move(dir)) {
+  std::filesystem::create_directories(layout_.steps_dir());
 }
 
-const MultiBlockResult& OutputFolder::result_of(const SolverState& state) {
+const MultiBlockResult& OutputFolder::result_of(const ImState& state) {
   const std::pair<int, std::size_t> key{state.stats().iterations, state.stats().changes.size()};
   if (!last_result_ || key != last_key_) {
     last_result_ = build_result(state);
@@ -25,27 +23,27 @@ const MultiBlockResult& OutputFolder::result_of(const SolverState& state) {
   return *last_result_;
 }
 
-void OutputFolder::write_step(const SolverState& state) {
+void OutputFolder::write_step(const ImState& state) {
   // Named and timed by step number (a change may add no iteration); the iteration is in the
   // step's field data.
-  const std::string name = fmt::format("steps/step_{:04d}.vtm", steps_.size());
-  write_vtm(result_of(state), dir_ / name);
+  const std::string name = OutputLayout::step_name(steps_.size());
+  write_vtm(result_of(state), layout_.dir() / name);
   steps_.push_back(PvdStep{static_cast<double>(steps_.size()), name});
   // Rewritten after each step: an interrupted run leaves the last complete step listed.
-  write_pvd(steps_, dir_ / "solve.pvd");
+  write_pvd(steps_, layout_.series());
 }
 
-void OutputFolder::write_final(SolverState& state) {
-  write_vtm(result_of(state), dir_ / "result.vtm");
-  write_vtm(build_interaction_mesh_result(state), dir_ / "interaction_meshes.vtm");
-  if (state.scene().grids.empty()) return;
+void OutputFolder::write_final(ImState& state) {
+  write_vtm(result_of(state), layout_.result());
+  write_vtm(build_interaction_mesh_result(state), layout_.interaction_meshes());
+  if (state.prepared().scene().grids.empty()) return;
   const auto start = std::chrono::steady_clock::now();
   const std::vector<GridResult> grids = evaluate_grids(state);
   state.stats().wall_s["grids"] =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  write_vtm(grid_multiblock(state, grids), dir_ / "grids.vtm");
+  write_vtm(grid_multiblock(state, grids), layout_.grids());
   // Daylight factor (SPEC §4): 100 × E / E_h of the unobstructed overcast sky.
-  const double df_reference_lux = daylight_factor_reference_lux(state);
+  const double df_reference_lux = daylight_factor_reference_lux(state.prepared());
   const bool daylight_factor = df_reference_lux > 0.0;
   for (const GridResult& g : grids) {
     PointTable table;
@@ -66,8 +64,8 @@ void OutputFolder::write_final(SolverState& state) {
       for (std::size_t k = 0; k < g.values.layer_names.size(); ++k)
         channels[k + 1].second.push_back(static_cast<float>(g.values.lux[i][k]));
     }
-    write_csv(table, dir_ / (g.name + ".csv"));
-    write_exr(dir_ / (g.name + ".exr"), g.nu, g.nv, channels);
+    write_csv(table, layout_.grid_csv(g.name));
+    write_exr(layout_.grid_exr(g.name), g.nu, g.nv, channels);
   }
 }
 

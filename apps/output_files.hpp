@@ -6,25 +6,26 @@
 #include <utility>
 #include <vector>
 
+#include "io/output/output_layout.hpp"
 #include "io/output/pvd_writer.hpp"
-#include "solver/results_builder.hpp"
-#include "solver/shooting/solver_state.hpp"
+#include "solver/results/results_builder.hpp"
+#include "solver/shooting/im_state.hpp"
 
 namespace imrad {
 
 class OutputFolder {
  public:
   explicit OutputFolder(std::filesystem::path dir);
-  void write_step(const SolverState& state);
-  void write_final(SolverState& state);
+  void write_step(const ImState& state);
+  void write_final(ImState& state);
 
  private:
   // The result blocks of the state as it stands (rebuilt only after more iterations or a
   // change): the last step and result.vtm are the same state, and HR's blocks gather through
   // its links.
-  const MultiBlockResult& result_of(const SolverState& state);
+  const MultiBlockResult& result_of(const ImState& state);
 
-  std::filesystem::path dir_;
+  OutputLayout layout_;
   std::vector<PvdStep> steps_;
   std::optional<MultiBlockResult> last_result_;
   std::pair<int, std::size_t> last_key_{-1, 0};  // (iterations, changes) it was built at

@@ -8,35 +8,36 @@
 #include "io/output/table_writer.hpp"
 #include "io/scene/points_reader.hpp"
 #include "io/scene/scene_loader.hpp"
-#include "solver/results_builder.hpp"
+#include "solver/results/results_builder.hpp"
 #include "solver/shooting/shooting.hpp"
 
 namespace imrad {
 
 std::unique_ptr<tbb::global_control> limit_threads(int threads);
 void check_method(const SolverSettings& settings);
-void check_changes_for_method(const SolverSettings& settings, const Scene& scene, bool applying);
-void solve_with_method(SolverState& state, const ShootingOptions& options);
+void check_changes_for_method(const SolverSettings& settings, const SceneFile& file, bool applying);
+void solve_with_method(ImState& state, const ShootingOptions& options);
 
 int run_probe(const ProbeArgs& args) {
   ProgressPrinter printer(args.quiet);
-  const Scene scene = load_scene(args.scene);
+  const SceneFile file = load_scene_file(args.scene);
+  const Scene& scene = file.scene;
   SolverSettings settings = scene.solver;
   args.overrides.apply(settings);
   check_method(settings);
   const auto points_in = read_points_csv(args.points);
   const auto threads = limit_threads(settings.threads);
 
-  SolverState state(scene, settings);
+  ImState state(scene, settings);
   state.set_keep_sky_views(args.after_changes);
   ShootingOptions options;
   options.progress = printer.callback();
   options.delta_propagation = options.shaft_reshoots = !args.full_propagation;
   options.differential_reshoots = !args.rebuild_shadows;
-  check_changes_for_method(settings, scene, args.after_changes);
+  check_changes_for_method(settings, file, args.after_changes);
   solve_with_method(state, options);
   if (args.after_changes) {
-    const std::string failure = apply_changes(state, scene.changes, options, printer, nullptr);
+    const std::string failure = apply_changes(state, file.changes, options, printer, nullptr);
     if (!failure.empty()) {
       std::fprintf(stderr, "imrad: solver failure: %s\n", failure.c_str());
       return 1;

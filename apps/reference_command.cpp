@@ -1,4 +1,4 @@
-// imrad reference: the path-traced illuminance reference at probe points (docs/reference.md).
+// imrad reference: the path-traced illuminance reference at probe points (docs/maintainer/reference.md).
 #include <fmt/core.h>
 #include <tbb/global_control.h>
 
@@ -23,8 +23,8 @@ int run_reference(const ReferenceArgs& args) {
   const auto points_in = read_points_csv(args.points);
   const auto threads = limit_threads(settings.threads);
 
-  // The state normalises the scene (receivers, bands, luminaires, sky); nothing is solved.
-  const SolverState state(scene, settings);
+  // The reference needs the prepared scene (receivers, bands, luminaires, sky), no IM state.
+  const PreparedScene prepared(scene, settings);
   std::vector<ProbePoint> points;
   for (const PointWithNormal& p : points_in) points.push_back(ProbePoint{p.position, p.normal});
   ReferenceSettings reference;
@@ -33,7 +33,7 @@ int run_reference(const ReferenceArgs& args) {
   if (args.max_samples) reference.max_samples = *args.max_samples;
   reference.seed = args.seed.value_or(scene.solver.seed);
   reference.progress = printer.callback();
-  const ReferenceResult result = trace_reference(state, points, reference);
+  const ReferenceResult result = trace_reference(prepared, points, reference);
 
   PointTable table;
   table.columns = {"id", "x", "y", "z", "E_total", "E_total_stderr", "paths"};

@@ -5,30 +5,43 @@
 #include <chrono>
 #include <filesystem>
 #include <memory>
+#include <type_traits>
+#include <variant>
 
 #include "apps/commands.hpp"
 #include "apps/output_files.hpp"
 #include "apps/progress_printer.hpp"
 #include "io/input_error.hpp"
+#include "io/output/output_layout.hpp"
 #include "io/output/process_memory.hpp"
 #include "io/output/pvd_writer.hpp"
 #include "io/output/stats_writer.hpp"
-#include "io/output/vtk_writer.hpp"
+#include "io/vtk/vtk_writer.hpp"
 #include "io/scene/scene_loader.hpp"
 #include "io/state/state_file.hpp"
-#include "solver/results_builder.hpp"
+#include "solver/results/results_builder.hpp"
 #include "solver/dynamic/change_ops.hpp"
+#include "solver/hr/hr_solution.hpp"
 #include "solver/hr/hr_solver.hpp"
+#include "solver/scene/solver_settings_table.hpp"
 #include "solver/shooting/shooting.hpp"
 
 namespace imrad {
 
 void SolverOverrides::apply(SolverSettings& settings) const {
-  if (method) settings.method = *method;
-  if (hr_criterion) settings.hr_criterion = *hr_criterion;
-  if (relative_error) settings.relative_error = *relative_error;
-  if (convergence) settings.convergence = *convergence;
-  if (threads) settings.threads = *threads;
+  for (const auto& [key, text] : given) {
+    if (!text) continue;
+    const SolverSettingInfo* info = find_solver_setting(key);
+    std::visit(
+        [&](auto member) {
+          using T = std::decay_t<decltype(settings.*member)>;
+          if constexpr (std::is_same_v<T, std::string>) settings.*member = *text;
+          else if constexpr (std::is_same_v<T, double>) settings.*member = std::stod(*text);
+          else if constexpr (std::is_same_v<T, int>) settings.*member = std::stoi(*text);
+          else settings.*member = static_cast<T>(std::stoul(*text));
+        },
+        info->member);
+  }
 }
 
 std::unique_ptr<tbb::global_control> limit_threads(int threads) {
@@ -44,15 +57,16 @@ void check_method(const SolverSettings& settings) {
 
 // Dynamic changes are the interaction meshes' business: HR has no per-layer meshes to scale or
 // recompute, so a scene's changes are refused rather than silently re-solved.
-void check_changes_for_method(const SolverSettings& settings, const Scene& scene, bool applying) {
-  if (settings.method == "hr" && applying && !scene.changes.empty())
-    throw InputError(scene.source_path + ": changes[0]: dynamic changes need method \"im\"; "
+void check_changes_for_method(const SolverSettings& settings, const SceneFile& file, bool applying) {
+  if (settings.method == "hr" && applying && !file.changes.empty())
+    throw InputError(file.scene.source_path + ": changes[0]: dynamic changes need method \"im\"; "
                      "run the HR baseline with --no-changes");
 }
 
-void solve_with_method(SolverState& state, const ShootingOptions& options) {
-  if (state.settings().method == "hr") {
-    solve_hr(state, hr_settings_from(state.settings()), options.progress);
+void solve_with_method(ImState& state, const ShootingOptions& options) {
+  if (state.prepared().settings().method == "hr") {
+    state.set_surface_solution(solve_hr(state.prepared(), hr_settings_from(state.prepared().settings()),
+                                        options.progress, state.stats()));
     if (options.on_step) options.on_step(state.stats().iterations);
     return;
   }
@@ -62,7 +76,8 @@ void solve_with_method(SolverState& state, const ShootingOptions& options) {
 int run_solve(const SolveArgs& args) {
   const auto start = std::chrono::steady_clock::now();
   ProgressPrinter printer(args.quiet);
-  const Scene scene = load_scene(args.scene);
+  const SceneFile file = load_scene_file(args.scene);
+  const Scene& scene = file.scene;
   SolverSettings settings = scene.solver;
   args.overrides.apply(settings);
   check_method(settings);
@@ -71,9 +86,9 @@ int run_solve(const SolveArgs& args) {
   const auto threads = limit_threads(settings.threads);
 
   const auto build_start = std::chrono::steady_clock::now();
-  SolverState state(scene, settings);
+  ImState state(scene, settings);
   // Sky views are kept for changes to come: this file's, or a saved state's.
-  state.set_keep_sky_views(!args.save_state.empty() || (!args.no_changes && !scene.changes.empty()));
+  state.set_keep_sky_views(!args.save_state.empty() || (!args.no_changes && !file.changes.empty()));
   state.stats().wall_s["build"] =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - build_start).count();
 
@@ -86,12 +101,12 @@ int run_solve(const SolveArgs& args) {
   options.delta_propagation = options.shaft_reshoots = !args.full_propagation;
   options.differential_reshoots = !args.rebuild_shadows;
   options.on_step = [&](int) { folder.write_step(state); };
-  check_changes_for_method(settings, scene, !args.no_changes);
+  check_changes_for_method(settings, file, !args.no_changes);
   solve_with_method(state, options);
 
   // Dynamic changes, in order: each corrected and propagated, each a new time step.
   std::string change_failure;
-  if (!args.no_changes) change_failure = apply_changes(state, scene.changes, options, printer, &folder);
+  if (!args.no_changes) change_failure = apply_changes(state, file.changes, options, printer, &folder);
 
   const auto write_start = std::chrono::steady_clock::now();
   folder.write_final(state);
@@ -101,12 +116,12 @@ int run_solve(const SolveArgs& args) {
   stats.wall_s["total"] =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   stats.peak_rss_bytes = peak_rss_bytes();
-  write_stats(stats, out / "stats.json");
+  write_stats(stats, OutputLayout(out).stats());
   if (!args.save_state.empty()) {
     // The changes applied (all, unless one failed), for validating later ones.
     std::vector<std::string> applied;
-    for (std::size_t i = 0; i < stats.changes.size() && i < scene.changes.size(); ++i)
-      applied.push_back(scene.changes[i].raw_json);
+    for (std::size_t i = 0; i < stats.changes.size() && i < file.changes.size(); ++i)
+      applied.push_back(file.changes[i].raw_json);
     save_state(args.save_state, state, options, applied);
   }
   printer.message(fmt::format(
@@ -121,22 +136,22 @@ int run_solve(const SolveArgs& args) {
   return 0;
 }
 
-std::string apply_changes(SolverState& state, const std::vector<ChangeSpec>& changes,
+std::string apply_changes(ImState& state, const std::vector<Change>& changes,
                           const ShootingOptions& options, ProgressPrinter& printer,
                           OutputFolder* folder) {
   for (std::size_t i = 0; i < changes.size(); ++i) {
-    const ChangeSpec& change = changes[i];
+    const Change& change = changes[i];
     try {
       ChangeStats cs = apply_change(state, change, options);
       printer.message(fmt::format("change {} ({}): correction {:.3f} s, propagation {:.3f} s, "
                                   "{} iterations ({} delta shots), {} meshes scaled, {} recomputed",
-                                  i + 1, change.op, cs.correction_s, cs.propagation_s,
+                                  i + 1, op_name(change.op), cs.correction_s, cs.propagation_s,
                                   cs.iterations, cs.delta_shots, cs.meshes_scaled, cs.meshes_recomputed));
       state.stats().changes.push_back(cs);
       if (folder) folder->write_step(state);
     } catch (const std::invalid_argument& e) {
       // The state stays as it was before this change; its files are still written.
-      return fmt::format("{}: change '{}' not applied: {}", change.json_path, change.op, e.what());
+      return fmt::format("{}: change '{}' not applied: {}", change.json_path, op_name(change.op), e.what());
     }
   }
   return {};

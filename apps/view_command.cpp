@@ -18,7 +18,7 @@
 #include "io/input_error.hpp"
 #include "io/scene/scene_loader.hpp"
 #include "solver/shooting/shooting.hpp"
-#include "solver/shooting/solver_state.hpp"
+#include "solver/shooting/im_state.hpp"
 #include "viz/camera_preset.hpp"
 #include "viz/live_viewer.hpp"
 #include "viz/viewer.hpp"
@@ -68,7 +68,8 @@ ViewOptions view_options(const ViewArgs& args, const std::filesystem::path& inpu
 // state the viewer keeps and changes; nothing is written but the viewer's scratch files.
 int view_live(const ViewArgs& args) {
   if (args.step) throw InputError("--step: a live view shows the state as it is now");  // before solving
-  const Scene scene = load_scene(args.input);
+  const SceneFile file = load_scene_file(args.input);
+  const Scene& scene = file.scene;
   const SolverSettings& settings = scene.solver;
   if (settings.method != "im") {
     throw InputError(args.input + ": --live needs solver.method \"im\" (dynamic changes work on "
@@ -80,13 +81,13 @@ int view_live(const ViewArgs& args) {
         tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(settings.threads));
   }
   std::cerr << "imrad view: solving " << args.input << " in memory (--live)\n";
-  auto state = std::make_unique<SolverState>(scene, settings);
+  auto state = std::make_unique<ImState>(scene, settings);
   ShootingOptions options;
   {
     ProgressPrinter printer(false);
     options.progress = printer.callback();
     solve(*state, options);
-    const std::string failure = apply_changes(*state, scene.changes, options, printer, nullptr);
+    const std::string failure = apply_changes(*state, file.changes, options, printer, nullptr);
     if (!failure.empty()) {
       std::cerr << "imrad: solver failure: " << failure << "\n";
       return 1;

@@ -23,7 +23,6 @@ set(IMRAD_PCH_HEADERS <algorithm> <array> <cmath> <cstdint> <filesystem> <functi
 # Third-party headers are included as system headers so their warnings do not fail our build.
 function(imrad_target name)
   target_link_libraries(${name} PRIVATE imrad_flags)
-  target_include_directories(${name} PUBLIC ${PROJECT_SOURCE_DIR})
   if(IMRAD_PCH)
     target_link_libraries(${name} PRIVATE Eigen3::Eigen)
     target_precompile_headers(${name} PRIVATE ${IMRAD_PCH_HEADERS})

@@ -1,22 +1,22 @@
-# Readers (scene JSON, OBJ, IES, LDT) need no VTK; the writers of io/output do.
-file(GLOB_RECURSE IMRAD_IO_READ_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/scene/*.cpp
-     ${CMAKE_CURRENT_SOURCE_DIR}/photometry/*.cpp)
-if(NOT IMRAD_IO_READ_SOURCES)
-  set(IMRAD_IO_READ_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/empty.cpp)
-endif()
-add_library(imrad_io_read STATIC ${IMRAD_IO_READ_SOURCES})
-imrad_target(imrad_io_read)
-target_link_libraries(imrad_io_read PUBLIC imrad_solver PRIVATE nlohmann_json::nlohmann_json fmt::fmt)
+# imrad_io needs no VTK: scene JSON, OBJ/MTL, IES/LDT, the state file, stats.json, CSV, PVD
+# and atomic files; it builds and is tested in the sanitizer build. imrad_io_vtk holds the
+# writers that need VTK (result.vtm and friends) and OpenEXR.
+set(IMRAD_IO_FOLDERS scene photometry state output)
+set(IMRAD_IO_SOURCES)
+foreach(folder ${IMRAD_IO_FOLDERS})
+  file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*.cpp)
+  list(APPEND IMRAD_IO_SOURCES ${sources})
+endforeach()
+add_library(imrad_io STATIC ${IMRAD_IO_SOURCES})
+imrad_target(imrad_io)
+imrad_stage_headers(imrad_io PUBLIC io/scene io/photometry io/state io/output io/input_error.hpp)
+target_link_libraries(imrad_io PUBLIC imrad_solver PRIVATE nlohmann_json::nlohmann_json fmt::fmt)
 
 if(IMRAD_WITH_VTK)
-  # state/: the solver state file (binary, no VTK), here for the atomic writer of output/.
-  file(GLOB_RECURSE IMRAD_IO_WRITE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/output/*.cpp
-       ${CMAKE_CURRENT_SOURCE_DIR}/state/*.cpp)
-  if(NOT IMRAD_IO_WRITE_SOURCES)
-    set(IMRAD_IO_WRITE_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/empty.cpp)
-  endif()
-  add_library(imrad_io_write STATIC ${IMRAD_IO_WRITE_SOURCES})
-  imrad_target(imrad_io_write)
-  target_link_libraries(imrad_io_write PUBLIC imrad_solver imrad_io_read
-                        PRIVATE nlohmann_json::nlohmann_json fmt::fmt ${VTK_LIBRARIES} OpenEXR::OpenEXR)
+  file(GLOB_RECURSE IMRAD_IO_VTK_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/vtk/*.cpp)
+  add_library(imrad_io_vtk STATIC ${IMRAD_IO_VTK_SOURCES})
+  imrad_target(imrad_io_vtk)
+  imrad_stage_headers(imrad_io_vtk PUBLIC io/vtk)
+  target_link_libraries(imrad_io_vtk PUBLIC imrad_io imrad_solver
+                        PRIVATE fmt::fmt ${VTK_LIBRARIES} OpenEXR::OpenEXR)
 endif()

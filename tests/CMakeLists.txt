@@ -1,4 +1,8 @@
 # Fast suites run by scripts/test (ctest -LE slow); suites labelled "slow" run on demand.
+# Test helpers are included as "tests/..."; each suite sees the libraries it links and no other.
+add_library(imrad_test_headers INTERFACE)
+imrad_stage_headers(imrad_test_headers INTERFACE tests)
+
 function(imrad_test_suite name)
   cmake_parse_arguments(ARG "" "LABEL" "SOURCES;LIBS" ${ARGN})
   if(NOT ARG_SOURCES)
@@ -6,7 +10,7 @@ function(imrad_test_suite name)
   endif()
   add_executable(${name} ${ARG_SOURCES})
   imrad_target(${name})
-  target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main)
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} imrad_test_headers GTest::gtest GTest::gtest_main)
   if(IMRAD_PCH)
     target_precompile_headers(${name} PRIVATE <gtest/gtest.h>)
   endif()
@@ -29,15 +33,20 @@ if(IMRAD_PHYSICS_TESTS)
   imrad_test_suite(imrad_solver_physics_tests SOURCES ${PHYSICS_TESTS} LIBS imrad_solver LABEL physics)
 endif()
 
-file(GLOB_RECURSE IO_READ_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/io/read/*.cpp)
-imrad_test_suite(imrad_io_read_tests SOURCES ${IO_READ_TESTS} LIBS imrad_io_read imrad_solver)
+# io without VTK (scene, photometry, state, output): also built in the sanitizer build.
+set(IO_TESTS)
+foreach(folder scene photometry state output)
+  file(GLOB_RECURSE tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/io/${folder}/*.cpp)
+  list(APPEND IO_TESTS ${tests})
+endforeach()
+imrad_test_suite(imrad_io_tests SOURCES ${IO_TESTS} LIBS imrad_io imrad_solver)
 
 if(IMRAD_WITH_VTK)
-  file(GLOB_RECURSE IO_WRITE_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/io/write/*.cpp)
-  imrad_test_suite(imrad_io_write_tests SOURCES ${IO_WRITE_TESTS}
-                   LIBS imrad_io_write imrad_io_read imrad_solver ${VTK_LIBRARIES})
-  if(TARGET imrad_io_write_tests)
-    vtk_module_autoinit(TARGETS imrad_io_write_tests MODULES ${VTK_LIBRARIES})
+  file(GLOB_RECURSE IO_VTK_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/io/vtk/*.cpp)
+  imrad_test_suite(imrad_io_vtk_tests SOURCES ${IO_VTK_TESTS}
+                   LIBS imrad_io_vtk imrad_io imrad_solver ${VTK_LIBRARIES})
+  if(TARGET imrad_io_vtk_tests)
+    vtk_module_autoinit(TARGETS imrad_io_vtk_tests MODULES ${VTK_LIBRARIES})
   endif()
 
   # The viewer: PVD parsing, camera and colour choices, and off-screen screenshots through the
@@ -48,14 +57,14 @@ if(IMRAD_WITH_VTK)
   list(FILTER RENDER_TESTS INCLUDE REGEX "/render_[^/]*_test\\.cpp$")
   list(FILTER VIZ_TESTS EXCLUDE REGEX "/render_[^/]*_test\\.cpp$")
   imrad_test_suite(imrad_render_tests SOURCES ${RENDER_TESTS}
-                   LIBS imrad_viz imrad_io_write imrad_solver ${VTK_LIBRARIES})
+                   LIBS imrad_viz imrad_io_vtk imrad_io imrad_solver ${VTK_LIBRARIES})
   if(TARGET imrad_render_tests)
     vtk_module_autoinit(TARGETS imrad_render_tests MODULES ${VTK_LIBRARIES})
     target_compile_definitions(imrad_render_tests PRIVATE IMRAD_EXE="$<TARGET_FILE:imrad>")
     add_dependencies(imrad_render_tests imrad)
   endif()
   imrad_test_suite(imrad_viz_tests SOURCES ${VIZ_TESTS}
-                   LIBS imrad_viz imrad_io_write imrad_solver ${VTK_LIBRARIES} LABEL viz)
+                   LIBS imrad_viz imrad_io_vtk imrad_io imrad_solver ${VTK_LIBRARIES} LABEL viz)
   if(TARGET imrad_viz_tests)
     vtk_module_autoinit(TARGETS imrad_viz_tests MODULES ${VTK_LIBRARIES})
     target_compile_definitions(imrad_viz_tests PRIVATE IMRAD_EXE="$<TARGET_FILE:imrad>")
@@ -64,7 +73,7 @@ if(IMRAD_WITH_VTK)
 
   # Every output file opened as ParaView opens it (viz/paraview/check_outputs.py): with pvpython
   # when it is installed, else with python3-vtk9's XML readers (Debian's paraview package
-  # conflicts with libvtk9-dev, docs/paraview.md), so the check always runs.
+  # conflicts with libvtk9-dev, docs/user/paraview.md), so the check always runs.
   find_program(IMRAD_PVPYTHON pvpython)
   find_program(IMRAD_VTK_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH)
   if(IMRAD_PVPYTHON)
@@ -97,10 +106,18 @@ if(IMRAD_WITH_VTK)
   # End-to-end tests of the imrad command (exit codes, files written, probe accuracy).
   file(GLOB_RECURSE APP_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/apps/*.cpp)
   imrad_test_suite(imrad_app_tests SOURCES ${APP_TESTS}
-                   LIBS imrad_io_write imrad_io_read imrad_solver nlohmann_json::nlohmann_json
+                   LIBS imrad_io_vtk imrad_io imrad_solver nlohmann_json::nlohmann_json
                         Eigen3::Eigen ${VTK_LIBRARIES})
   if(TARGET imrad_app_tests)
     target_compile_definitions(imrad_app_tests PRIVATE IMRAD_EXE="$<TARGET_FILE:imrad>")
     add_dependencies(imrad_app_tests imrad)
   endif()
+endif()
+
+# The include graph between folders (scripts/check_layers.py): no cycle inside solver/ or io/.
+find_program(IMRAD_PYTHON3 python3)
+if(IMRAD_PYTHON3)
+  add_test(NAME Layers.NoFolderIncludesOneThatIncludesItBack
+           COMMAND ${IMRAD_PYTHON3} ${PROJECT_SOURCE_DIR}/scripts/check_layers.py ${PROJECT_SOURCE_DIR})
+  set_tests_properties(Layers.NoFolderIncludesOneThatIncludesItBack PROPERTIES LABELS fast)
 endif()

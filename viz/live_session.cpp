@@ -10,20 +10,14 @@
 
 #include "solver/dynamic/change_ops.hpp"
 #include "solver/photometry/sun_position.hpp"
-#include "solver/results_builder.hpp"
+#include "solver/results/results_builder.hpp"
 
 namespace imrad {
 namespace {
 
 using Clock = std::chrono::steady_clock;
 
-ChangeSpec named_change(const std::string& op, const std::string& layer) {
-  ChangeSpec change;
-  change.op = op;
-  change.layer = layer;
-  change.json_path = "live change";
-  return change;
-}
+Change live_change(ChangeOp op) { return Change{std::move(op), "live change", {}}; }
 
 }  // namespace
 
@@ -42,11 +36,11 @@ std::string live_value_text(const LiveControl& control, double value) {
   return {};
 }
 
-LiveSession::LiveSession(std::unique_ptr<SolverState> state, const ShootingOptions& options)
-    : state_(std::move(state)), options_(options), original_(state_->scene()) {
-  const SolverState& s = *state_;
-  if (s.sky_spec() && s.sky_spec()->sun) {
-    SunSpec sun = *s.sky_spec()->sun;
+LiveSession::LiveSession(std::unique_ptr<ImState> state, const ShootingOptions& options)
+    : state_(std::move(state)), options_(options), original_(state_->prepared().scene()) {
+  const ImState& s = *state_;
+  if (s.prepared().sky_spec() && s.prepared().sky_spec()->sun) {
+    SunSpec sun = *s.prepared().sky_spec()->sun;
     if (sun.by_position) {
       const SolarAngles angles = sun_position(sun);
       sun.altitude_deg = angles.altitude_deg;
@@ -61,17 +55,17 @@ LiveSession::LiveSession(std::unique_ptr<SolverState> state, const ShootingOptio
   }
   base_rho_.resize(controls_.size());
   for (std::size_t l = 0; l < s.layer_count() && l < original_.layers.size(); ++l) {
-    const LayerRecord& record = s.layer(static_cast<int>(l));
+    const LayerSources& record = s.sources(static_cast<int>(l));
     const std::string& name = original_.layers[l].name;
-    if (record.natural != NaturalLight::Part::none) continue;
+    if (record.natural != NaturalPart::none) continue;
     if (!record.luminaires.empty()) {
       controls_.push_back({LiveControlKind::dimming, name, "dimming of " + name, 1.0, 0.05, 2.0,
                            0.1});
       base_rho_.emplace_back();
     } else if (!record.surfaces.empty()) {
-      const std::vector<double>& rho = s.receivers()[static_cast<std::size_t>(record.surfaces[0])]
+      const std::vector<double>& rho = s.prepared().receivers()[static_cast<std::size_t>(record.surfaces[0])]
                                            .reflectance;
-      const double v = photometric_value(rho, s.photopic_weights());
+      const double v = photometric_value(rho, s.prepared().photopic_weights());
       controls_.push_back({LiveControlKind::reflectance, name, "reflectance of " + name, v, 0.0,
                            0.95, 0.05});
       base_rho_.push_back(rho);
@@ -160,47 +154,41 @@ bool LiveSession::wait_idle(double timeout_s) {
                         [this] { return !running_ && pending_.empty(); });
 }
 
-std::vector<ChangeSpec> LiveSession::changes_for(int control, double from, double to) const {
+std::vector<Change> LiveSession::changes_for(int control, double from, double to) const {
   const LiveControl& c = controls_.at(static_cast<std::size_t>(control));
   switch (c.kind) {
     case LiveControlKind::sun_altitude:
     case LiveControlKind::sun_azimuth: {
-      ChangeSpec change = named_change("set_sun", "");
       SunSpec sun = sun_.value_or(SunSpec{});
       (c.kind == LiveControlKind::sun_altitude ? sun.altitude_deg : sun.azimuth_deg) = to;
-      change.sun = sun;
-      return {change};
+      return {live_change(SetSun{sun})};
     }
     case LiveControlKind::dimming: {
-      ChangeSpec change = named_change("scale_flux", c.layer);
-      change.values = {to / from};
-      return {change};
+      return {live_change(ScaleFlux{c.layer, "", to / from})};
     }
     case LiveControlKind::reflectance: {
-      ChangeSpec change = named_change("set_reflectance", c.layer);
+      SetReflectance change{c.layer, {}};
       const std::vector<double>& base = base_rho_.at(static_cast<std::size_t>(control));
-      if (state_->bands() == 1 || !(c.initial > 0.0)) {
-        change.values = {to};
+      if (state_->prepared().bands() == 1 || !(c.initial > 0.0)) {
+        change.reflectance = {to};
       } else {  // keep the colour: every band scaled alike
-        for (const double b : base) change.values.push_back(std::min(0.999, b * to / c.initial));
+        for (const double b : base) change.reflectance.push_back(std::min(0.999, b * to / c.initial));
       }
-      return {change};
+      return {live_change(std::move(change))};
     }
     case LiveControlKind::visible: {
-      if (to < 0.5) return {named_change("remove", c.layer)};
-      ChangeSpec add = named_change("add", c.layer);
+      if (to < 0.5) return {live_change(RemoveLayer{c.layer})};
+      AddSurfaces add{c.layer, {}, original_.layers, original_.materials};
       const int l = original_.find_layer(c.layer);
       for (const InputSurface& s : original_.surfaces)
-        if (s.layer == l) add.added_surfaces.push_back(s);
-      add.added_layer_table = original_.layers;
-      add.added_material_table = original_.materials;
-      std::vector<ChangeSpec> out = {add};
+        if (s.layer == l) add.surfaces.push_back(s);
+      std::vector<Change> out = {live_change(std::move(add))};
       // The surfaces come back with their material's reflectance: re-apply the control's.
       for (std::size_t k = 0; k < controls_.size(); ++k) {
         const LiveControl& r = controls_[k];
         if (r.kind != LiveControlKind::reflectance || r.layer != c.layer) continue;
         if (applied_[k] != r.initial) {
-          const std::vector<ChangeSpec> rho = changes_for(static_cast<int>(k), r.initial, applied_[k]);
+          const std::vector<Change> rho = changes_for(static_cast<int>(k), r.initial, applied_[k]);
           out.insert(out.end(), rho.begin(), rho.end());
         }
       }
@@ -245,10 +233,10 @@ void LiveSession::run_one(int control, double value) {
   }
   const auto start = Clock::now();
   try {
-    for (const ChangeSpec& change : entry.changes) {
+    for (const Change& change : entry.changes) {
       const ChangeStats stats = apply_change(*state_, change, options_);
       entry.iterations += stats.iterations;
-      if (change.op == "set_sun") sun_ = change.sun;
+      if (const auto* set_sun = std::get_if<SetSun>(&change.op)) sun_ = set_sun->sun;
     }
     applied_[k] = value;
   } catch (const std::exception& e) {

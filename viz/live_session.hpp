@@ -1,5 +1,5 @@
 #pragma once
-// `imrad view SCENE.json --live`: the viewer keeps the solved SolverState and applies dynamic
+// `imrad view SCENE.json --live`: the viewer keeps the solved ImState and applies dynamic
 // changes to it (solver/dynamic, paper §3) while the window stays responsive. No VTK here: the
 // session owns the state, a worker thread and the latest result blocks; viz/internal/
 // live_controls turns its results into what the window draws.
@@ -18,10 +18,11 @@
 #include <thread>
 #include <vector>
 
+#include "solver/dynamic/change.hpp"
 #include "solver/results.hpp"
 #include "solver/scene/scene.hpp"
 #include "solver/shooting/shooting.hpp"
-#include "solver/shooting/solver_state.hpp"
+#include "solver/shooting/im_state.hpp"
 
 namespace imrad {
 
@@ -47,7 +48,7 @@ std::string live_value_text(const LiveControl& control, double value);
 struct LiveApplied {
   int control = -1;
   double value = 0.0;
-  std::vector<ChangeSpec> changes;  // what was passed to apply_change, in order
+  std::vector<Change> changes;  // what was passed to apply_change, in order
   std::string error;                // empty when applied
   double seconds = 0.0;
   int iterations = 0;
@@ -59,7 +60,7 @@ class LiveSession {
   // called too). The controls are the scene's: the sun's altitude and azimuth when the sky
   // has a sun; per layer, dimming when it has luminaires, else reflectance and visibility
   // when it has surfaces. The worker starts at once; the first result is the state's own.
-  LiveSession(std::unique_ptr<SolverState> state, const ShootingOptions& options);
+  LiveSession(std::unique_ptr<ImState> state, const ShootingOptions& options);
   ~LiveSession();  // waits for a running change to finish
   LiveSession(const LiveSession&) = delete;
   LiveSession& operator=(const LiveSession&) = delete;
@@ -88,14 +89,14 @@ class LiveSession {
   // The changes that take a control from `from` to `to` on the current scene (for the tests
   // and the worker): set_sun with the other angle kept, scale_flux by to / from, set_reflectance
   // (each band scaled so the photometric value is `to`), remove / add.
-  std::vector<ChangeSpec> changes_for(int control, double from, double to) const;
+  std::vector<Change> changes_for(int control, double from, double to) const;
 
  private:
   void worker_loop();
   void run_one(int control, double value);
   void publish_result(std::uint64_t generation);
 
-  std::unique_ptr<SolverState> state_;
+  std::unique_ptr<ImState> state_;
   ShootingOptions options_;
   Scene original_;  // the scene as solved: surfaces re-added by "shown again"
   std::vector<LiveControl> controls_;

@@ -44,7 +44,7 @@ class ScratchFolder {
 
 }  // namespace
 
-int run_live_viewer(const ViewOptions& options, std::unique_ptr<SolverState> state,
+int run_live_viewer(const ViewOptions& options, std::unique_ptr<ImState> state,
                     const ShootingOptions& shooting) {
   if (options.width < 16 || options.height < 16 || options.width > 16384 ||
       options.height > 16384) {

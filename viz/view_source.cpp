@@ -3,6 +3,7 @@
 #include <string>
 
 #include "io/input_error.hpp"
+#include "io/output/output_layout.hpp"
 #include "viz/pvd_reader.hpp"
 
 namespace imrad {
@@ -24,7 +25,7 @@ std::vector<fs::path> step_paths(const fs::path& pvd) {
 // The output folder a .vtm belongs to: its own folder, or the one above steps/.
 fs::path output_folder_of(const fs::path& vtm) {
   const fs::path dir = vtm.parent_path();
-  if (!is_file(dir / "interaction_meshes.vtm") && dir.filename() == "steps") {
+  if (!is_file(OutputLayout(dir).interaction_meshes()) && dir.filename() == OutputLayout::kStepsFolder) {
     return dir.parent_path();
   }
   return dir;
@@ -53,13 +54,14 @@ ViewSource resolve_view_source(const fs::path& input, std::optional<int> step) {
   fs::path out_dir;
   if (fs::is_directory(input, ec)) {
     out_dir = input;
-    const fs::path pvd = input / "solve.pvd";
+    const OutputLayout layout(input);
+    const fs::path pvd = layout.series();
     if (is_file(pvd)) source.steps = step_paths(pvd);
     if (step) {
       if (!is_file(pvd)) throw InputError(input.string() + ": --step needs solve.pvd, not found");
       pick_step(source, *step, pvd);
     } else {
-      source.result_vtm = input / "result.vtm";
+      source.result_vtm = layout.result();
       if (!is_file(source.result_vtm)) {
         throw InputError(input.string() + ": no result.vtm (expected an imrad output folder)");
       }
@@ -78,8 +80,8 @@ ViewSource resolve_view_source(const fs::path& input, std::optional<int> step) {
   } else {
     throw InputError(input.string() + ": expected an output folder, a .vtm or a .pvd");
   }
-  if (is_file(out_dir / "interaction_meshes.vtm")) {
-    source.interaction_vtm = out_dir / "interaction_meshes.vtm";
+  if (is_file(OutputLayout(out_dir).interaction_meshes())) {
+    source.interaction_vtm = OutputLayout(out_dir).interaction_meshes();
   }
   return source;
 }

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "solver/dynamic/change.hpp"
 #include "solver/scene/scene.hpp"
 
 namespace imrad {
@@ -15,7 +16,7 @@ namespace imrad {
 // and on the sky are replayed; their files are not read again). Relative paths resolve
 // against `base_dir` (the scene file's folder, as for the scene's own changes). Throws
 // InputError.
-ChangeSpec parse_change(const std::string& json_text, const std::string& source_name,
+Change parse_change(const std::string& json_text, const std::string& source_name,
                         const Scene& scene, const std::vector<std::string>& earlier,
                         const std::filesystem::path& base_dir);
 

@@ -40,84 +40,84 @@ class ChangeChecker {
 
   void set_replaying(bool on) { replaying_ = on; }
 
-  ChangeSpec parse(const JsonRef& node) {
+  Change parse(const JsonRef& node) {
     node.expect_object();
-    ChangeSpec change;
+    Change change;
     change.json_path = node.pointer();
     change.raw_json = node.json().dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
     const JsonRef op = node.at("op");
-    change.op = op.is_string() ? op.string() : std::string();
-    if (change.op == "set_reflectance") {
+    const std::string name = op.is_string() ? op.string() : std::string();
+    if (name == "set_reflectance") {
       node.check_keys({"op", "layer", "value"});
-      change.layer = surface_layer(node);
-      change.values = parse_reflectance(node.at("value"), scene_.band_count());
-    } else if (change.op == "scale_flux") {
+      change.op = SetReflectance{surface_layer(node), parse_reflectance(node.at("value"), scene_.band_count())};
+    } else if (name == "scale_flux") {
       node.check_keys({"op", "layer", "factor"});
-      change.layer = layer(node);
-      if (!layers_.at(change.layer).emits)
+      ScaleFlux scale{layer(node), "", 1.0};
+      if (!layers_.at(scale.layer).emits)
         node.at("layer").fail(
             fmt::format("layer '{}' emits no light (no luminaire, luminous "
                         "surface, sky or sun)",
-                        change.layer));
-      change.values = {node.at("factor").number(Range::at_least(0.0))};
-    } else if (change.op == "set_spectrum") {
+                        scale.layer));
+      scale.factor = node.at("factor").number(Range::at_least(0.0));
+      change.op = std::move(scale);
+    } else if (name == "set_spectrum") {
       node.check_keys({"op", "luminaire", "spectrum"});
-      change.luminaire = luminaire(node);
+      SetSpectrum set{luminaire(node), "", {}};
       SourceSpectrum spectrum = parse_source_spectrum(node.at("spectrum"), scene_.spectrum);
-      change.text = std::move(spectrum.name);
-      change.values = std::move(spectrum.values);
-    } else if (change.op == "set_photometry") {
+      set.spectrum_name = std::move(spectrum.name);
+      set.band_factors = std::move(spectrum.values);
+      change.op = std::move(set);
+    } else if (name == "set_photometry") {
       node.check_keys({"op", "luminaire", "photometry"});
-      change.luminaire = luminaire(node);
-      if (replaying_) return change;  // no effect on later names; its file may be gone
-      PhotometryChoice photometry = parse_photometry(node.at("photometry"), context_);
-      change.photometry = std::move(photometry.data);
-      change.text = std::move(photometry.source);
-    } else if (change.op == "aim") {
+      SetPhotometry set{luminaire(node), "", std::nullopt};
+      if (!replaying_) {  // a replayed change has no effect on later names; its file may be gone
+        PhotometryChoice photometry = parse_photometry(node.at("photometry"), context_);
+        set.photometry = std::move(photometry.data);
+        set.source = std::move(photometry.source);
+      }
+      change.op = std::move(set);
+    } else if (name == "aim") {
       node.check_keys({"op", "luminaire", "aim"});
-      change.luminaire = luminaire(node);
-      const Vec3 aim = node.at("aim").direction();
-      change.values = {aim.x(), aim.y(), aim.z()};
-    } else if (change.op == "lumens") {
+      change.op = Aim{luminaire(node), node.at("aim").direction()};
+    } else if (name == "lumens") {
       node.check_keys({"op", "luminaire", "lumens"});
-      change.luminaire = luminaire(node);
-      change.values = {node.at("lumens").number(Range::above(0.0))};
-    } else if (change.op == "set_sun") {
+      change.op = SetLumens{luminaire(node), node.at("lumens").number(Range::above(0.0))};
+    } else if (name == "set_sun") {
       node.check_keys({"op", "altitude_deg", "azimuth_deg", "latitude", "longitude", "utc_offset_h",
                        "datetime", "direct_normal_lux"});
       require_sky(node);
       if (node.json().size() < 2) node.fail("set_sun needs at least one sun key to change");
-      change.sun = parse_sun(node, sky_->sun ? &*sky_->sun : nullptr);
-      sky_->sun = change.sun;
-    } else if (change.op == "set_sky") {
+      SetSun set{parse_sun(node, sky_->sun ? &*sky_->sun : nullptr)};
+      sky_->sun = set.sun;
+      change.op = std::move(set);
+    } else if (name == "set_sky") {
       node.check_keys({"op", "type", "diffuse_horizontal_lux", "ground_reflectance", "sun"});
       require_sky(node);
       if (node.json().size() < 2) node.fail("set_sky needs at least one sky key to change");
-      change.sky = parse_sky_update(node, *sky_);
-      sky_ = change.sky;
-    } else if (change.op == "remove") {
+      SetSky set{parse_sky_update(node, *sky_)};
+      sky_ = set.sky;
+      change.op = std::move(set);
+    } else if (name == "remove") {
       node.check_keys({"op", "layer"});
-      change.layer = layer(node);
-      layers_.erase(change.layer);
-      std::erase_if(luminaires_, [&](const auto& entry) { return entry.second == change.layer; });
-    } else if (change.op == "add") {
+      RemoveLayer remove{layer(node)};
+      layers_.erase(remove.layer);
+      std::erase_if(luminaires_, [&](const auto& entry) { return entry.second == remove.layer; });
+      change.op = std::move(remove);
+    } else if (name == "add") {
       node.check_keys({"op", "geometry"});
-      change.layer = add_geometry(node.at("geometry"), change);
-    } else if (change.op == "move") {
+      change.op = add_geometry(node.at("geometry"));
+    } else if (name == "move") {
       node.check_keys({"op", "layer", "translate", "rotate_deg"});
-      change.layer = surface_layer(node);
+      MoveLayer move{surface_layer(node), Vec3::Zero(), Vec3::Zero()};
       if (!node.has("translate") && !node.has("rotate_deg"))
         node.fail("move needs \"translate\" and/or \"rotate_deg\"");
-      const Vec3 translate = node.has("translate") ? node.at("translate").vec3() : Vec3::Zero();
-      const Vec3 rotate = node.has("rotate_deg") ? node.at("rotate_deg").vec3() : Vec3::Zero();
-      // [tx, ty, tz, rx, ry, rz]: rotated as a geometry transform (X, Y, Z about the origin), then
-      // translated.
-      change.values = {translate.x(), translate.y(), translate.z(),
-                       rotate.x(),    rotate.y(),    rotate.z()};
+      if (node.has("translate")) move.translate_m = node.at("translate").vec3();
+      if (node.has("rotate_deg")) move.rotate_deg = node.at("rotate_deg").vec3();
+      change.op = std::move(move);
     } else {
-      op.fail_expected(
-          "one of set_reflectance, scale_flux, set_spectrum, set_photometry, aim, "
-          "lumens, set_sun, set_sky, remove, add, move");
+      std::string names;
+      for (std::string_view n : op_names()) names += (names.empty() ? "" : ", ") + std::string(n);
+      op.fail_expected("one of " + names);
     }
     return change;
   }
@@ -162,8 +162,8 @@ class ChangeChecker {
   }
 
   // Builds the geometry like a "geometry" entry, on copies of the tables: the surfaces appear
-  // only when the change is applied. Returns the layer when all surfaces share one.
-  std::string add_geometry(const JsonRef& node, ChangeSpec& change) {
+  // only when the change is applied. The change's layer is set when all surfaces share one.
+  AddSurfaces add_geometry(const JsonRef& node) {
     std::vector<Layer> layers = scene_.layers;
     std::vector<Material> materials = scene_.materials;
     std::vector<InputSurface> surfaces;
@@ -179,10 +179,8 @@ class ChangeChecker {
       if (i == 0) single = name;
       one_layer = one_layer && name == single;
     }
-    change.added_surfaces = surfaces;
-    change.added_layer_table = std::move(layers);
-    change.added_material_table = std::move(materials);
-    return one_layer ? single : std::string();
+    return AddSurfaces{one_layer ? single : std::string(), std::move(surfaces), std::move(layers),
+                       std::move(materials)};
   }
 
   const LoadContext& context_;
@@ -195,10 +193,10 @@ class ChangeChecker {
 
 }  // namespace
 
-std::vector<ChangeSpec> parse_changes(const JsonRef& node, const LoadContext& context,
-                                      Scene& scene) {
+std::vector<Change> parse_changes(const JsonRef& node, const LoadContext& context,
+                                  const Scene& scene) {
   ChangeChecker checker(context, scene);
-  std::vector<ChangeSpec> changes;
+  std::vector<Change> changes;
   for (const JsonRef& entry : node.elements()) changes.push_back(checker.parse(entry));
   return changes;
 }
@@ -207,7 +205,7 @@ std::vector<ChangeSpec> parse_changes(const JsonRef& node, const LoadContext& co
 
 namespace imrad {
 
-ChangeSpec parse_change(const std::string& json_text, const std::string& source_name,
+Change parse_change(const std::string& json_text, const std::string& source_name,
                         const Scene& scene, const std::vector<std::string>& earlier,
                         const std::filesystem::path& base_dir) {
   const scene_io::LoadContext context{source_name, base_dir};
@@ -220,7 +218,7 @@ ChangeSpec parse_change(const std::string& json_text, const std::string& source_
   }
   checker.set_replaying(false);
   const scene_io::Json entry = scene_io::parse_json_text(json_text, source_name);
-  ChangeSpec change = checker.parse(scene_io::JsonRef(entry, source_name, ""));
+  Change change = checker.parse(scene_io::JsonRef(entry, source_name, ""));
   change.json_path = source_name;
   return change;
 }

@@ -1,10 +1,14 @@
 // The "grids" and "solver" sections.
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <limits>
 #include <string_view>
+#include <type_traits>
+#include <variant>
 
 #include "io/scene/scene_sections.hpp"
+#include "solver/scene/solver_settings_table.hpp"
 
 namespace imrad::scene_io {
 namespace {
@@ -45,33 +49,41 @@ GridSpec parse_grid(const JsonRef& node) {
   return grid;
 }
 
+// Every key of the solver settings table (solver/scene/solver_settings_table.hpp), checked
+// against its choices or range.
 SolverSettings parse_solver(const JsonRef& node) {
-  node.check_keys({"method", "hr_criterion", "relative_error", "max_samples_per_patch", "min_sample_distance",
-                   "convergence", "max_iterations", "threads", "seed"});
+  std::vector<std::string_view> keys;
+  for (const SolverSettingInfo& info : solver_setting_table()) keys.push_back(info.key);
+  node.check_keys(keys);
   SolverSettings settings;
-  if (const auto method = node.find("method")) {
-    const std::string text = method->is_string() ? method->string() : std::string();
-    if (text != "im" && text != "hr") method->fail_expected("\"im\" or \"hr\"");
-    settings.method = text;
+  for (const SolverSettingInfo& info : solver_setting_table()) {
+    const auto value = node.find(info.key);
+    if (!value) continue;
+    const Range range{info.range.lo, info.range.hi, info.range.lo_inclusive, info.range.hi_inclusive};
+    std::visit(
+        [&](auto member) {
+          using T = std::decay_t<decltype(settings.*member)>;
+          if constexpr (std::is_same_v<T, std::string>) {
+            const std::string text = value->is_string() ? value->string() : std::string();
+            if (std::find(info.choices.begin(), info.choices.end(), text) == info.choices.end()) {
+              std::string expected;
+              for (std::size_t i = 0; i < info.choices.size(); ++i) {
+                expected.append(i == 0 ? "" : i + 1 == info.choices.size() ? " or " : ", ");
+                expected.append(1, '"').append(info.choices[i]).append(1, '"');
+              }
+              value->fail_expected(expected);
+            }
+            settings.*member = text;
+          } else if constexpr (std::is_same_v<T, double>) {
+            settings.*member = value->number(range);
+          } else if constexpr (std::is_same_v<T, int>) {
+            settings.*member = value->int_value(range);
+          } else {
+            settings.*member = static_cast<T>(value->integer(range));
+          }
+        },
+        info.member);
   }
-  if (const auto criterion = node.find("hr_criterion")) {
-    const std::string text = criterion->is_string() ? criterion->string() : std::string();
-    if (text != "bf" && text != "illuminance") criterion->fail_expected("\"bf\" or \"illuminance\"");
-    settings.hr_criterion = text;
-  }
-  settings.relative_error =
-      node.number_or("relative_error", settings.relative_error, Range::open(0.0, 1.0));
-  if (const auto n = node.find("max_samples_per_patch"))
-    settings.max_samples_per_patch = n->int_value(Range::at_least(1.0));
-  settings.min_sample_distance =
-      node.number_or("min_sample_distance", settings.min_sample_distance, Range::above(0.0));
-  settings.convergence = node.number_or("convergence", settings.convergence, Range::open(0.0, 1.0));
-  if (const auto n = node.find("max_iterations"))
-    settings.max_iterations = n->int_value(Range::at_least(1.0));
-  if (const auto n = node.find("threads")) settings.threads = n->int_value(Range::at_least(0.0));
-  if (const auto n = node.find("seed"))
-    settings.seed = static_cast<unsigned>(
-        n->integer(Range::closed(0.0, static_cast<double>(std::numeric_limits<unsigned>::max()))));
   return settings;
 }
 

@@ -203,6 +203,10 @@ void JsonRef::expect_object() const {
 }
 
 void JsonRef::check_keys(std::initializer_list<std::string_view> allowed) const {
+  check_keys(std::span<const std::string_view>(allowed.begin(), allowed.size()));
+}
+
+void JsonRef::check_keys(std::span<const std::string_view> allowed) const {
   expect_object();
   for (const auto& [key, value] : value_->items()) {
     if (std::find(allowed.begin(), allowed.end(), key) != allowed.end()) continue;

@@ -5,6 +5,7 @@
 #include <limits>
 #include <nlohmann/json.hpp>
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 #include <utility>
@@ -66,6 +67,7 @@ class JsonRef {
   void expect_object() const;
   // Every key must be one of `allowed`; the first unknown one is an error naming the others.
   void check_keys(std::initializer_list<std::string_view> allowed) const;
+  void check_keys(std::span<const std::string_view> allowed) const;
   bool has(std::string_view key) const;
   std::optional<JsonRef> find(std::string_view key) const;
   JsonRef at(std::string_view key) const;  // missing: "missing required key \"key\""

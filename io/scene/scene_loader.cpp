@@ -58,8 +58,8 @@ std::string default_scene_name(const std::string& source_name) {
 
 }  // namespace
 
-Scene parse_scene(const std::string& json_text, const std::string& source_name,
-                  const std::filesystem::path& base_dir) {
+SceneFile parse_scene_file(const std::string& json_text, const std::string& source_name,
+                           const std::filesystem::path& base_dir) {
   const scene_io::Json root = scene_io::parse_json_text(json_text, source_name);
   const JsonRef top(root, source_name, "");
   if (!top.is_object()) top.fail_expected("a JSON object at the top level");
@@ -67,7 +67,8 @@ Scene parse_scene(const std::string& json_text, const std::string& source_name,
                   "solver", "changes"});
   const scene_io::LoadContext context{source_name, base_dir};
 
-  Scene scene;
+  SceneFile file;
+  Scene& scene = file.scene;
   scene.source_path = source_name;
   scene.name = top.has("name") ? top.at("name").nonempty_string() : default_scene_name(source_name);
   scene.spectrum = scene_io::parse_spectrum(top.find("spectrum"));
@@ -85,16 +86,23 @@ Scene parse_scene(const std::string& json_text, const std::string& source_name,
   if (const auto grids = top.find("grids")) add_grids(*grids, scene);
   if (const auto solver = top.find("solver")) scene.solver = scene_io::parse_solver(*solver);
   if (const auto changes = top.find("changes"))
-    scene.changes = scene_io::parse_changes(*changes, context, scene);
-  return scene;
+    file.changes = scene_io::parse_changes(*changes, context, scene);
+  return file;
 }
 
-Scene load_scene(const std::filesystem::path& scene_path) {
+Scene parse_scene(const std::string& json_text, const std::string& source_name,
+                  const std::filesystem::path& base_dir) {
+  return parse_scene_file(json_text, source_name, base_dir).scene;
+}
+
+SceneFile load_scene_file(const std::filesystem::path& scene_path) {
   const std::optional<std::string> text = scene_io::read_text_file(scene_path);
   if (!text)
     throw InputError(fmt::format("{}: {}", scene_path.string(),
                                  scene_io::cannot_open(scene_path.string(), scene_path)));
-  return parse_scene(*text, scene_path.string(), scene_path.parent_path());
+  return parse_scene_file(*text, scene_path.string(), scene_path.parent_path());
 }
+
+Scene load_scene(const std::filesystem::path& scene_path) { return load_scene_file(scene_path).scene; }
 
 }  // namespace imrad

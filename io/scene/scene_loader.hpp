@@ -4,16 +4,29 @@
 #include <filesystem>
 #include <string>
 
+#include <vector>
+
+#include "solver/dynamic/change.hpp"
 #include "solver/scene/scene.hpp"
 
 namespace imrad {
 
+// A scene file: the scene and its "changes", parsed and checked against it.
+struct SceneFile {
+  Scene scene;
+  std::vector<Change> changes;
+};
+
+SceneFile load_scene_file(const std::filesystem::path& scene_path);
+// The scene alone (its changes are checked all the same).
 Scene load_scene(const std::filesystem::path& scene_path);
 // Same, from text already in memory (tests); `base_dir` resolves relative paths.
+SceneFile parse_scene_file(const std::string& json_text, const std::string& source_name,
+                           const std::filesystem::path& base_dir);
 Scene parse_scene(const std::string& json_text, const std::string& source_name,
                   const std::filesystem::path& base_dir);
 
 // The summary `imrad check` prints: surfaces, pieces, layers, luminaires, area, bounding box.
-std::string summarize_scene(const Scene& scene);
+std::string summarize_scene(const Scene& scene, std::size_t changes);
 
 }  // namespace imrad

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "io/scene/json_access.hpp"
+#include "solver/dynamic/change.hpp"
 #include "solver/scene/scene.hpp"
 
 namespace imrad::scene_io {
@@ -54,7 +55,7 @@ GridSpec parse_grid(const JsonRef& node);
 SolverSettings parse_solver(const JsonRef& node);
 
 // changes (change_section.cpp); needs the rest of the scene already loaded.
-std::vector<ChangeSpec> parse_changes(const JsonRef& node, const LoadContext& context,
-                                      Scene& scene);
+std::vector<Change> parse_changes(const JsonRef& node, const LoadContext& context,
+                                  const Scene& scene);
 
 }  // namespace imrad::scene_io

@@ -54,7 +54,7 @@ std::string sun_text(const SunSpec& sun) {
 
 }  // namespace
 
-std::string summarize_scene(const Scene& scene) {
+std::string summarize_scene(const Scene& scene, std::size_t changes) {
   std::string out = fmt::format("scene '{}' ({})\n", scene.name, scene.source_path);
 
   std::size_t pieces = 0;
@@ -139,7 +139,7 @@ std::string summarize_scene(const Scene& scene) {
   out += fmt::format("grids: {}\n", grids.empty() ? "none" : join(grids));
   out += fmt::format("solver: {}, relative_error {}, convergence {}; changes: {}\n",
                      scene.solver.method, scene.solver.relative_error, scene.solver.convergence,
-                     scene.changes.size());
+                     changes);
   return out;
 }
 

@@ -1,5 +1,5 @@
 #pragma once
-// io-private: the primitives of the state file (docs/dynamic.md): little-endian fixed-width
+// io-private: the primitives of the state file (docs/maintainer/dynamic.md): little-endian fixed-width
 // integers, IEEE doubles and floats by their bits, strings and arrays with a u64 count, and a
 // 64-bit checksum of everything written. Whatever the host's byte order.
 #include <cstdint>

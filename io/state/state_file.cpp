@@ -51,20 +51,20 @@ bool same_mesh(const InteractionMesh& a, const InteractionMesh& b) {
 }
 
 // The scene as loaded from its file: the state's copy without what add and move appended.
-Scene scene_as_loaded(const SolverState& state) {
-  Scene scene = state.scene();
-  scene.surfaces.resize(scene.surfaces.size() - static_cast<std::size_t>(state.added_surface_count()));
-  scene.layers.resize(scene.layers.size() - static_cast<std::size_t>(state.added_layer_count()));
-  scene.materials.resize(scene.materials.size() - static_cast<std::size_t>(state.added_material_count()));
+Scene scene_as_loaded(const ImState& state) {
+  Scene scene = state.prepared().scene();
+  scene.surfaces.resize(scene.surfaces.size() - static_cast<std::size_t>(state.prepared().added_surface_count()));
+  scene.layers.resize(scene.layers.size() - static_cast<std::size_t>(state.prepared().added_layer_count()));
+  scene.materials.resize(scene.materials.size() - static_cast<std::size_t>(state.prepared().added_material_count()));
   return scene;
 }
 
 // Surfaces that add and move appended, each with its layer's name and its material, so that
 // add_surfaces on the state rebuilt from the scene file appends them again in the same order
 // (the same surface, layer and material indices).
-void write_added_surfaces(StateWriter& w, const SolverState& state) {
-  const Scene& scene = state.scene();
-  const auto added = static_cast<std::size_t>(state.added_surface_count());
+void write_added_surfaces(StateWriter& w, const ImState& state) {
+  const Scene& scene = state.prepared().scene();
+  const auto added = static_cast<std::size_t>(state.prepared().added_surface_count());
   w.u64(added);
   for (std::size_t i = scene.surfaces.size() - added; i < scene.surfaces.size(); ++i) {
     const InputSurface& s = scene.surfaces[i];
@@ -80,7 +80,7 @@ void write_added_surfaces(StateWriter& w, const SolverState& state) {
   }
 }
 
-void read_added_surfaces(StateReader& in, SolverState& state) {
+void read_added_surfaces(StateReader& in, ImState& state) {
   const std::size_t added = in.count(64);
   if (added == 0) return;
   std::vector<InputSurface> surfaces(added);
@@ -110,7 +110,7 @@ void read_added_surfaces(StateReader& in, SolverState& state) {
 }
 
 // The kept sky views (sky_view_cache.hpp): present or not, then per surface its points' views.
-void write_sky_views(StateWriter& w, const SolverState& state) {
+void write_sky_views(StateWriter& w, const ImState& state) {
   const SkyViewCache* views = state.sky_views();
   w.boolean(views != nullptr);
   if (views == nullptr) return;
@@ -140,7 +140,7 @@ void write_sky_views(StateWriter& w, const SolverState& state) {
   }
 }
 
-void read_sky_views(StateReader& in, SolverState& state) {
+void read_sky_views(StateReader& in, ImState& state) {
   const bool kept = in.boolean();
   state.set_keep_sky_views(kept);
   if (!kept) return;
@@ -148,8 +148,8 @@ void read_sky_views(StateReader& in, SolverState& state) {
   const std::size_t surfaces = in.count(12);
   for (std::size_t i = 0; i < surfaces; ++i) {
     const int s = in.i32();
-    if (s < 0 || static_cast<std::size_t>(s) >= state.receivers().size())
-      in.corrupt(fmt::format("sky views of surface {}, the state has {}", s, state.receivers().size()));
+    if (s < 0 || static_cast<std::size_t>(s) >= state.prepared().receivers().size())
+      in.corrupt(fmt::format("sky views of surface {}, the state has {}", s, state.prepared().receivers().size()));
     SkyViewCache::Shard& shard = views.shard(s);
     const std::size_t n = in.count(56);
     for (std::size_t j = 0; j < n; ++j) {
@@ -168,16 +168,16 @@ void read_sky_views(StateReader& in, SolverState& state) {
   }
 }
 
-void write_payload(StateWriter& w, const SolverState& state, const ShootingOptions& options,
+void write_payload(StateWriter& w, const ImState& state, const ShootingOptions& options,
                    const std::vector<std::string>& changes) {
-  const Scene& scene = state.scene();
+  const Scene& scene = state.prepared().scene();
   w.u32(tag("SCEN"));
   w.text(std::filesystem::absolute(scene.source_path).lexically_normal().string());
   w.text(scene.name);
   state_io::write_fingerprint(w, state_io::fingerprint(scene_as_loaded(state)));
 
   w.u32(tag("SETT"));
-  state_io::write_settings(w, state.settings(), options);
+  state_io::write_settings(w, state.prepared().settings(), options);
 
   w.u32(tag("HIST"));
   w.u64(changes.size());
@@ -187,9 +187,9 @@ void write_payload(StateWriter& w, const SolverState& state, const ShootingOptio
   write_added_surfaces(w, state);
 
   w.u32(tag("RECV"));
-  w.i32(state.bands());
-  w.u64(state.receivers().size());
-  for (const ReceiverSurface& r : state.receivers()) {
+  w.i32(state.prepared().bands());
+  w.u64(state.prepared().receivers().size());
+  for (const ReceiverSurface& r : state.prepared().receivers()) {
     w.boolean(r.removed);
     w.f64s(r.reflectance);
     w.f64s(r.exitance_lm_m2);
@@ -197,13 +197,13 @@ void write_payload(StateWriter& w, const SolverState& state, const ShootingOptio
 
   w.u32(tag("LAYR"));
   w.u64(state.layer_count());
-  for (std::size_t l = 0; l < state.layer_count(); ++l) state_io::write_layer(w, state.layer(static_cast<int>(l)));
+  for (std::size_t l = 0; l < state.layer_count(); ++l) state_io::write_layer(w, state.sources(static_cast<int>(l)), state.layer(static_cast<int>(l)));
 
   w.u32(tag("SKY "));
-  state_io::write_sky_spec(w, state.sky_spec());
-  w.boolean(state.sky() != nullptr);
+  state_io::write_sky_spec(w, state.prepared().sky_spec());
+  w.boolean(state.prepared().sky() != nullptr);
 
-  const std::size_t surfaces = state.receivers().size();
+  const std::size_t surfaces = state.prepared().receivers().size();
   w.u32(tag("RESI"));
   w.u64(state.layer_count() * surfaces);
   for (std::size_t l = 0; l < state.layer_count(); ++l)
@@ -249,7 +249,7 @@ Scene load_scene_of_state(const std::string& file, const std::string& scene_path
   }
 }
 
-void restore(StateReader& in, SolverState& state, LoadedState& out) {
+void restore(StateReader& in, ImState& state, LoadedState& out) {
   in.expect_tag(tag("HIST"), "changes");
   const std::size_t history = in.count(8);
   for (std::size_t i = 0; i < history; ++i) out.changes.push_back(in.text());
@@ -259,13 +259,13 @@ void restore(StateReader& in, SolverState& state, LoadedState& out) {
 
   in.expect_tag(tag("RECV"), "receivers");
   const int bands = in.i32();
-  if (bands != state.bands()) in.corrupt(fmt::format("{} bands, the scene computes {}", bands, state.bands()));
+  if (bands != state.prepared().bands()) in.corrupt(fmt::format("{} bands, the scene computes {}", bands, state.prepared().bands()));
   const std::size_t surfaces = in.count(17);
-  if (surfaces != state.receivers().size())
-    in.corrupt(fmt::format("{} surfaces, the scene has {}", surfaces, state.receivers().size()));
+  if (surfaces != state.prepared().receivers().size())
+    in.corrupt(fmt::format("{} surfaces, the scene has {}", surfaces, state.prepared().receivers().size()));
   bool removed = false;
   for (std::size_t s = 0; s < surfaces; ++s) {
-    ReceiverSurface& r = state.receiver(static_cast<int>(s));
+    ReceiverSurface& r = state.scene_for_change().receiver(static_cast<int>(s));
     r.removed = in.boolean();
     removed = removed || r.removed;
     r.reflectance = in.f64s();
@@ -278,7 +278,9 @@ void restore(StateReader& in, SolverState& state, LoadedState& out) {
   const std::size_t layers = in.count(40);
   if (layers != state.layer_count())
     in.corrupt(fmt::format("{} layers, the scene has {}", layers, state.layer_count()));
-  for (std::size_t l = 0; l < layers; ++l) state.layer(static_cast<int>(l)) = state_io::read_layer(in, surfaces, bands);
+  for (std::size_t l = 0; l < layers; ++l)
+    state_io::read_layer(in, surfaces, bands, state.scene_for_change().layer(static_cast<int>(l)),
+                         state.layer(static_cast<int>(l)));
   // Removed surfaces leave the BVH as remove_layer took them out.
   if (removed) state.rebuild_ray_caster();
 
@@ -312,11 +314,11 @@ void restore(StateReader& in, SolverState& state, LoadedState& out) {
 
 }  // namespace
 
-void save_state(const std::filesystem::path& path, const SolverState& state,
+void save_state(const std::filesystem::path& path, const ImState& state,
                 const ShootingOptions& options, const std::vector<std::string>& changes) {
-  if (state.settings().method != "im")
+  if (state.prepared().settings().method != "im")
     throw InputError(fmt::format("{}: a state can be saved for method \"im\" only (interaction meshes)", path.string()));
-  if (state.scene().source_path.empty())
+  if (state.prepared().scene().source_path.empty())
     throw std::invalid_argument("save_state: the scene was not loaded from a file");
   write_atomically(path, [&](const std::filesystem::path& temp) {
     std::ofstream out(temp, std::ios::binary | std::ios::trunc);
@@ -383,7 +385,7 @@ LoadedState load_state(const std::filesystem::path& path, std::optional<int> thr
   state_io::read_settings(reader, settings, out.options);
   if (settings.method != "im") reader.corrupt(fmt::format("method '{}'", settings.method));
   if (threads) settings.threads = *threads;
-  out.state = std::make_unique<SolverState>(*out.scene, settings);
+  out.state = std::make_unique<ImState>(*out.scene, settings);
   restore(reader, *out.state, out);
   reader.finish(checksum);
   return out;

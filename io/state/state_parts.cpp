@@ -4,6 +4,10 @@
 
 #include <cmath>
 #include <stdexcept>
+#include <type_traits>
+#include <variant>
+
+#include "solver/scene/solver_settings_table.hpp"
 
 namespace imrad::state_io {
 namespace {
@@ -77,15 +81,21 @@ PhotometricData read_photometry(StateReader& r) {
   return d;
 }
 
+// The solver settings table's fields kept in states (in_state), in its order; then the
+// shooting options.
 void write_settings(StateWriter& out, const SolverSettings& s, const ShootingOptions& o) {
-  out.text(s.method);
-  out.f64(s.relative_error);
-  out.i32(s.max_samples_per_patch);
-  out.f64(s.min_sample_distance);
-  out.f64(s.convergence);
-  out.i32(s.max_iterations);
-  out.i32(s.threads);
-  out.u32(s.seed);
+  for (const SolverSettingInfo& info : solver_setting_table()) {
+    if (!info.in_state) continue;
+    std::visit(
+        [&](auto member) {
+          using T = std::decay_t<decltype(s.*member)>;
+          if constexpr (std::is_same_v<T, std::string>) out.text(s.*member);
+          else if constexpr (std::is_same_v<T, double>) out.f64(s.*member);
+          else if constexpr (std::is_same_v<T, int>) out.i32(s.*member);
+          else out.u32(s.*member);
+        },
+        info.member);
+  }
   out.f64(o.coarsest_threshold);
   out.boolean(o.multigrid);
   out.boolean(o.final_sweep);
@@ -95,23 +105,37 @@ void write_settings(StateWriter& out, const SolverSettings& s, const ShootingOpt
 }
 
 void read_settings(StateReader& in, SolverSettings& s, ShootingOptions& o) {
-  s.method = in.text();
-  s.relative_error = in.f64();
-  s.max_samples_per_patch = in.i32();
-  s.min_sample_distance = in.f64();
-  s.convergence = in.f64();
-  s.max_iterations = in.i32();
-  s.threads = in.i32();
-  s.seed = in.u32();
+  for (const SolverSettingInfo& info : solver_setting_table()) {
+    if (!info.in_state) continue;
+    std::visit(
+        [&](auto member) {
+          using T = std::decay_t<decltype(s.*member)>;
+          if constexpr (std::is_same_v<T, std::string>) s.*member = in.text();
+          else if constexpr (std::is_same_v<T, double>) s.*member = in.f64();
+          else if constexpr (std::is_same_v<T, int>) s.*member = in.i32();
+          else s.*member = in.u32();
+        },
+        info.member);
+  }
   o.coarsest_threshold = in.f64();
   o.multigrid = in.boolean();
   o.final_sweep = in.boolean();
   o.stall_iterations = in.i32();
   o.delta_propagation = in.boolean();
   o.shaft_reshoots = in.boolean();
-  if (!(s.relative_error > 0.0 && s.relative_error < 1.0) || s.max_iterations < 0 ||
-      s.max_samples_per_patch < 0 || s.threads < 0)
-    in.corrupt("solver settings out of range");
+  // A state's settings are checked as the scene's are (threads and samples may be 0 there).
+  for (const SolverSettingInfo& info : solver_setting_table()) {
+    if (!info.in_state || info.is_text()) continue;
+    const double value = std::visit(
+        [&](auto member) -> double {
+          using T = std::decay_t<decltype(s.*member)>;
+          if constexpr (std::is_same_v<T, std::string>) return 0.0;
+          else return static_cast<double>(s.*member);
+        },
+        info.member);
+    if (!info.range.contains(value) && !(info.is_integer() && value == 0.0))
+      in.corrupt(fmt::format("solver setting {} out of range", info.key));
+  }
 }
 
 void write_sky_spec(StateWriter& out, const std::optional<SkySpec>& spec) {
@@ -141,10 +165,10 @@ std::optional<SkySpec> read_sky_spec(StateReader& in) {
   return s;
 }
 
-void write_layer(StateWriter& out, const LayerRecord& layer) {
-  out.i32s(layer.surfaces);
-  out.u64(layer.luminaires.size());
-  for (const LuminaireEmitter& e : layer.luminaires) {
+void write_layer(StateWriter& out, const LayerSources& sources, const LayerRecord& layer) {
+  out.i32s(sources.surfaces);
+  out.u64(sources.luminaires.size());
+  for (const LuminaireEmitter& e : sources.luminaires) {
     const PointLuminaire& p = e.luminaire;
     out.vec3(p.position);
     out.vec3(p.frame.nadir());
@@ -160,7 +184,7 @@ void write_layer(StateWriter& out, const LayerRecord& layer) {
     out.f64(e.lumens.value_or(0.0));
     out.f64(e.spin_deg);
   }
-  out.f64(layer.source_flux_lm);
+  out.f64(sources.source_flux_lm);
   out.boolean(layer.sources_shot);
   out.i32(layer.shots);
   out.f64(layer.last_threshold);
@@ -168,14 +192,16 @@ void write_layer(StateWriter& out, const LayerRecord& layer) {
   out.f64(layer.raw_received_lm);
   out.f64(layer.received_lm);
   out.f64(layer.abs_raw_received_lm);
-  out.boolean(layer.reflects);
-  out.u8(static_cast<std::uint8_t>(layer.natural));
+  out.boolean(sources.reflects);
+  out.u8(static_cast<std::uint8_t>(sources.natural));
 }
 
-LayerRecord read_layer(StateReader& in, std::size_t surfaces, int bands) {
-  LayerRecord layer;
-  layer.surfaces = in.i32s();
-  for (std::int32_t s : layer.surfaces)
+void read_layer(StateReader& in, std::size_t surfaces, int bands, LayerSources& sources,
+                LayerRecord& layer) {
+  sources = LayerSources{};
+  layer = LayerRecord{};
+  sources.surfaces = in.i32s();
+  for (std::int32_t s : sources.surfaces)
     if (s < 0 || static_cast<std::size_t>(s) >= surfaces) in.corrupt(fmt::format("surface index {}", s));
   const std::size_t luminaires = in.count(100);
   for (std::size_t k = 0; k < luminaires; ++k) {
@@ -190,11 +216,11 @@ LayerRecord read_layer(StateReader& in, std::size_t surfaces, int bands) {
                                         IntensityDistribution::from_parts(std::move(data), flux_lm, max_candela),
                                         max_lit_gamma_deg},
                          {}, {}, {}, 0.0};
-      layer.luminaires.push_back(std::move(e));
+      sources.luminaires.push_back(std::move(e));
     } catch (const std::invalid_argument& error) {
       in.corrupt(fmt::format("luminaire {}: {}", k, error.what()));
     }
-    LuminaireEmitter& e = layer.luminaires.back();
+    LuminaireEmitter& e = sources.luminaires.back();
     e.band_factors = read_bands(in, bands, "a luminaire spectrum");
     e.name = in.text();
     const bool has_lumens = in.boolean();
@@ -202,7 +228,7 @@ LayerRecord read_layer(StateReader& in, std::size_t surfaces, int bands) {
     if (has_lumens) e.lumens = lumens;
     e.spin_deg = in.f64();
   }
-  layer.source_flux_lm = in.f64();
+  sources.source_flux_lm = in.f64();
   layer.sources_shot = in.boolean();
   layer.shots = in.i32();
   layer.last_threshold = in.f64();
@@ -210,11 +236,10 @@ LayerRecord read_layer(StateReader& in, std::size_t surfaces, int bands) {
   layer.raw_received_lm = in.f64();
   layer.received_lm = in.f64();
   layer.abs_raw_received_lm = in.f64();
-  layer.reflects = in.boolean();
+  sources.reflects = in.boolean();
   const std::uint8_t natural = in.u8();
   if (natural > 2) in.corrupt(fmt::format("natural light part {}", natural));
-  layer.natural = static_cast<NaturalLight::Part>(natural);
-  return layer;
+  sources.natural = static_cast<NaturalPart>(natural);
 }
 
 void write_mesh(StateWriter& out, const InteractionMesh& mesh) {

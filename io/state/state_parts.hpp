@@ -1,5 +1,5 @@
 #pragma once
-// io-private: the parts of a solver state as the state file holds them (docs/dynamic.md).
+// io-private: the parts of a solver state as the state file holds them (docs/maintainer/dynamic.md).
 // Readers check what they read against the state being restored and call in.corrupt() on
 // anything inconsistent, so a damaged file never reaches the solver.
 #include <memory>
@@ -23,9 +23,11 @@ std::optional<SkySpec> read_sky_spec(StateReader& in);
 void write_surface_geometry(StateWriter& out, const InputSurface& s);
 void read_surface_geometry(StateReader& in, InputSurface& s);
 
-void write_layer(StateWriter& out, const LayerRecord& layer);
+void write_layer(StateWriter& out, const LayerSources& sources, const LayerRecord& layer);
 // `surfaces` and `bands` bound the indices and per-band vectors.
-LayerRecord read_layer(StateReader& in, std::size_t surfaces, int bands);
+// Fills both halves of a layer as write_layer wrote them.
+void read_layer(StateReader& in, std::size_t surfaces, int bands, LayerSources& sources,
+                LayerRecord& layer);
 
 void write_mesh(StateWriter& out, const InteractionMesh& mesh);
 std::unique_ptr<InteractionMesh> read_mesh(StateReader& in, int bands);

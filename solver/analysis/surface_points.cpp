@@ -29,8 +29,8 @@ namespace {
 // A point of a face pressed against another (a table leg's foot on the floor): some other
 // active piece lies in the same plane, faces the other way and contains it. No light reaches
 // such a face; the solver knows, a path from it escapes below the floor.
-bool on_contact_face(const SolverState& state, const ReceiverSurface& self, const Vec3& p) {
-  for (const ReceiverSurface& r : state.receivers()) {
+bool on_contact_face(const PreparedScene& prepared, const ReceiverSurface& self, const Vec3& p) {
+  for (const ReceiverSurface& r : prepared.receivers()) {
     if (&r == &self || !r.active() || r.normal.dot(self.normal) > -0.999999) continue;
     for (const Polygon& piece : r.pieces)
       if (std::abs((p - piece[0]).dot(r.normal)) < 1e-6 && inside_margin(piece, r.normal, p) > 0.0) return true;
@@ -40,14 +40,14 @@ bool on_contact_face(const SolverState& state, const ReceiverSurface& self, cons
 
 }  // namespace
 
-std::vector<SurfacePoint> surface_points(const SolverState& state, int target_count) {
+std::vector<SurfacePoint> surface_points(const PreparedScene& prepared, int target_count) {
   double area_m2 = 0.0;
-  for (const ReceiverSurface& r : state.receivers())
+  for (const ReceiverSurface& r : prepared.receivers())
     if (r.active()) area_m2 += r.area_m2;
   std::vector<SurfacePoint> out;
   if (area_m2 <= 0.0 || target_count <= 0) return out;
   const double spacing_m = std::sqrt(area_m2 / target_count);
-  for (const ReceiverSurface& r : state.receivers()) {
+  for (const ReceiverSurface& r : prepared.receivers()) {
     if (!r.active()) continue;
     for (const Polygon& piece : r.pieces) {
       // A lattice in the piece's plane along its longest edge, offset by half a spacing.
@@ -68,11 +68,11 @@ std::vector<SurfacePoint> surface_points(const SolverState& state, int target_co
       for (double a = u0 + 0.5 * spacing_m; a < u1; a += spacing_m)
         for (double b = v0 + 0.5 * spacing_m; b < v1; b += spacing_m) {
           const Vec3 p = a * u + b * v + plane * r.normal;
-          if (inside_margin(piece, r.normal, p) < 0.05 * spacing_m || on_contact_face(state, r, p)) continue;
+          if (inside_margin(piece, r.normal, p) < 0.05 * spacing_m || on_contact_face(prepared, r, p)) continue;
           out.push_back(SurfacePoint{ProbePoint{p, r.normal}, r.surface_id});
         }
       const Vec3 centroid = polygon_centroid(piece);
-      if (out.size() == before && polygon_area(piece) > 0.0 && !on_contact_face(state, r, centroid))
+      if (out.size() == before && polygon_area(piece) > 0.0 && !on_contact_face(prepared, r, centroid))
         out.push_back(SurfacePoint{ProbePoint{centroid, r.normal}, r.surface_id});  // small piece
     }
   }

@@ -4,8 +4,8 @@
 // ParaView, kept off the edges where neighbouring surfaces meet.
 #include <vector>
 
-#include "solver/results_builder.hpp"
-#include "solver/shooting/solver_state.hpp"
+#include "solver/results/results_builder.hpp"
+#include "solver/prepared/prepared_scene.hpp"
 
 namespace imrad {
 
@@ -17,7 +17,7 @@ struct SurfacePoint {
 // About `target_count` points in all, spread in proportion to area (at least one per surface
 // piece), each at least 5% of the spacing inside its piece; none on a face pressed against
 // another (same plane, facing it: no light reaches it).
-std::vector<SurfacePoint> surface_points(const SolverState& state, int target_count);
+std::vector<SurfacePoint> surface_points(const PreparedScene& prepared, int target_count);
 
 // The value of point array `array` of `result` at each point, interpolated linearly (fan of
 // triangles from the cell's first vertex) on the cell of the point's surface that contains

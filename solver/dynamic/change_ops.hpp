@@ -7,14 +7,15 @@
 //  - add: the layers that have shot and whose light reaches the new surfaces re-shoot (the
 //    light on them, their shadows) (§3.3);
 //  - move: remove + add of the layer's surfaces, transformed.
-#include "solver/scene/scene.hpp"
+#include "solver/dynamic/change.hpp"
 #include "solver/shooting/shooting.hpp"
 #include "solver/stats.hpp"
 
 namespace imrad {
 
-// Applies `change` (validated by io) and propagates. Throws std::invalid_argument for what
+// Applies `change` (validated by io): times it, corrects (change_corrections.hpp, one
+// overload per op) and propagates. Throws std::invalid_argument for what
 // this version cannot apply (a move of a layer with luminaires, a colour in a grey state).
-ChangeStats apply_change(SolverState& state, const ChangeSpec& change, const ShootingOptions& options);
+ChangeStats apply_change(ImState& state, const Change& change, const ShootingOptions& options);
 
 }  // namespace imrad

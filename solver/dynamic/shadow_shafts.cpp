@@ -25,30 +25,30 @@ Box3 grown(Box3 b, double margin_m) {
 
 }  // namespace
 
-std::vector<Box3> surface_boxes(const SolverState& state, std::span<const int> surfaces) {
+std::vector<Box3> surface_boxes(const ImState& state, std::span<const int> surfaces) {
   // Rays start and stop a few offsets off surfaces; a millionth of the scene covers roundoff.
-  const double margin_m = 10.0 * state.visibility().ray_epsilon_m + 1e-6 * state.scene_diameter_m();
+  const double margin_m = 10.0 * state.prepared().visibility().ray_epsilon_m + 1e-6 * state.prepared().scene_diameter_m();
   std::vector<Box3> out;
   for (int s : surfaces)
     out.push_back(
-        grown(pieces_box(state.receivers()[static_cast<std::size_t>(s)].pieces), margin_m));
+        grown(pieces_box(state.prepared().receivers()[static_cast<std::size_t>(s)].pieces), margin_m));
   return out;
 }
 
-ShadowShafts::ShadowShafts(const SolverState& state, int l, std::span<const Box3> object)
+ShadowShafts::ShadowShafts(const ImState& state, int l, std::span<const Box3> object)
     : state_(state), object_(object.begin(), object.end()), object_for_sun_(object_) {
-  const LayerRecord& layer = state.layer(l);
-  const auto& receivers = state.receivers();
+  const LayerSources& layer = state.sources(l);
+  const auto& receivers = state.prepared().receivers();
   for (const LuminaireEmitter& e : layer.luminaires)
     emitters_.emplace_back(e.luminaire.position, e.luminaire.position);
   for (int s : layer.surfaces)
     if (receivers[static_cast<std::size_t>(s)].active())
       emitters_.push_back(pieces_box(receivers[static_cast<std::size_t>(s)].pieces));
-  for (const PortalOpening& p : state.portals()) openings_.push_back(pieces_box({p.polygon}));
-  sky_ = layer.natural == NaturalLight::Part::sky && state.sky() != nullptr;
+  for (const PortalOpening& p : state.prepared().portals()) openings_.push_back(pieces_box({p.polygon}));
+  sky_ = layer.natural == NaturalPart::sky && state.prepared().sky() != nullptr;
   sun_ =
-      layer.natural == NaturalLight::Part::sun && state.sky() != nullptr && state.sky()->has_sun();
-  if (sun_) sun_direction_ = state.sky()->sun_direction();
+      layer.natural == NaturalPart::sun && state.prepared().sky() != nullptr && state.prepared().sky()->has_sun();
+  if (sun_) sun_direction_ = state.prepared().sky()->sun_direction();
   // Rays to the solar disc's rim leave the beam's axis by its angular radius (with margin),
   // by at most that times the farthest a receiver and the object lie apart (the scene as it
   // is now: added surfaces may lie beyond the scene the state was built from).
@@ -65,8 +65,8 @@ ShadowShafts::ShadowShafts(const SolverState& state, int l, std::span<const Box3
   // surface by the ray offset: up to both outside a patch's box (beyond an opening, a shift
   // of the start grows with distance, so the receiver's box is grown, not the object's).
   receiver_margin_m_ =
-      2.0 * (state.refinement(1.0).vertex_inset_m + state.visibility().ray_epsilon_m) +
-      1e-6 * state.scene_diameter_m();
+      2.0 * (state.prepared().refinement(1.0).vertex_inset_m + state.prepared().visibility().ray_epsilon_m) +
+      1e-6 * state.prepared().scene_diameter_m();
 }
 
 bool ShadowShafts::may_change(const Box3& patch_box) const {
@@ -94,7 +94,7 @@ bool ShadowShafts::may_change(const Polygon& patch) const {
 }
 
 std::vector<char> ShadowShafts::receivers() const {
-  const auto& receivers = state_.receivers();
+  const auto& receivers = state_.prepared().receivers();
   std::vector<char> flagged(receivers.size(), 0);
   tbb::parallel_for(std::size_t{0}, receivers.size(), [&](std::size_t i) {
     const ReceiverSurface& r = receivers[i];

@@ -8,28 +8,28 @@
 #include <vector>
 
 #include "solver/geometry/shaft.hpp"
-#include "solver/shooting/solver_state.hpp"
+#include "solver/shooting/im_state.hpp"
 
 namespace imrad {
 
 // Boxes of the surfaces (as the state holds them now), grown by a margin for the rays' offsets.
-std::vector<Box3> surface_boxes(const SolverState& state, std::span<const int> surfaces);
+std::vector<Box3> surface_boxes(const ImState& state, std::span<const int> surfaces);
 
 class ShadowShafts {
  public:
   // Layer `l`'s emitter parts as the state holds them; `object`: where surfaces appear or
   // disappear (where they were and where they are).
-  ShadowShafts(const SolverState& state, int l, std::span<const Box3> object);
+  ShadowShafts(const ImState& state, int l, std::span<const Box3> object);
 
   // Whether the light of the layer on a patch (its box, or its polygon's) can change.
   bool may_change(const Box3& patch) const;
   bool may_change(const Polygon& patch) const;
 
-  // Per receiver (indexed like state.receivers()); inactive receivers are never flagged.
+  // Per receiver (indexed like state.prepared().receivers()); inactive receivers are never flagged.
   std::vector<char> receivers() const;
 
  private:
-  const SolverState& state_;
+  const ImState& state_;
   std::vector<Box3> object_, object_for_sun_;
   Box3 object_hull_, object_for_sun_hull_;  // bounds of the boxes: one test rules most out
   std::vector<Box3> emitters_;  // luminaires and surfaces: light along segments

@@ -8,7 +8,7 @@
 
 #include "solver/hr/hr_vertex_gather.hpp"
 #include "solver/hr/hr_vertex_values.hpp"
-#include "solver/results_builder.hpp"
+#include "solver/results/results_builder.hpp"
 
 namespace imrad {
 namespace {
@@ -42,9 +42,9 @@ void for_each_leaf(const HrHierarchy& h, const std::vector<std::int32_t>& roots,
 
 }  // namespace
 
-HrSolution::HrSolution(const SolverState& state, HrSolveResult result)
-    : state_(state), data_(std::move(result)) {
-  std::vector<bool> lights(state.layer_count(), false);
+HrSolution::HrSolution(const PreparedScene& scene, HrSolveResult result)
+    : scene_(scene), data_(std::move(result)) {
+  std::vector<bool> lights(scene.layer_count(), false);
   for (const HrSourceLink& l : data_.source_links) lights[static_cast<std::size_t>(l.layer)] = true;
   for (const HrLink& l : data_.links) lights[static_cast<std::size_t>(source_layer(l))] = true;
   for (std::size_t l = 0; l < lights.size(); ++l)
@@ -53,7 +53,7 @@ HrSolution::HrSolution(const SolverState& state, HrSolveResult result)
 
 int HrSolution::source_layer(const HrLink& link) const {
   const int surface = data_.hierarchy.node(link.source).surface;
-  return state_.receivers()[static_cast<std::size_t>(surface)].layer;
+  return scene_.receivers()[static_cast<std::size_t>(surface)].layer;
 }
 
 std::vector<double> HrSolution::layer_direct_irradiance(int layer) const {
@@ -75,11 +75,11 @@ std::vector<double> HrSolution::layer_direct_irradiance(int layer) const {
 
 std::shared_ptr<const EmitterSurfaceTree> HrSolution::emitter_tree(int surface) const {
   const HrHierarchy& h = data_.hierarchy;
-  const ReceiverSurface& r = state_.receivers()[static_cast<std::size_t>(surface)];
+  const ReceiverSurface& r = scene_.receivers()[static_cast<std::size_t>(surface)];
   const std::vector<std::int32_t>& roots = h.surface_roots(surface);
   if (roots.empty() || !r.active()) return nullptr;
   const auto nb = static_cast<std::size_t>(h.bands());
-  const auto& weights = state_.photopic_weights();
+  const auto& weights = scene_.photopic_weights();
   auto tree = std::make_shared<EmitterSurfaceTree>();
   tree->surface_id = surface;
   tree->normal = r.normal;
@@ -119,37 +119,37 @@ std::shared_ptr<const EmitterSurfaceTree> HrSolution::emitter_tree(int surface) 
   return tree;
 }
 
-MultiBlockResult HrSolution::result_blocks(const SolverState& state) const {
+MultiBlockResult HrSolution::result_blocks(const PreparedScene& prepared, const Stats& stats) const {
   const HrHierarchy& h = data_.hierarchy;
-  const Scene& scene = state.scene();
+  const Scene& scene = prepared.scene();
   const auto nb = static_cast<std::size_t>(h.bands());
-  const auto& weights = state.photopic_weights();
-  const double df_reference_lux = daylight_factor_reference_lux(state);
+  const auto& weights = prepared.photopic_weights();
+  const double df_reference_lux = daylight_factor_reference_lux(prepared);
   const int declared_bands = scene.band_count();
   const std::size_t slots = emitting_layers_.size();
   std::vector<std::vector<double>> direct;  // per emitting layer: source links pushed to every node
   for (int l : emitting_layers_) direct.push_back(layer_direct_irradiance(l));
   std::vector<Vec3> normals;
   std::vector<int> slot_of_surface;
-  for (const ReceiverSurface& r : state.receivers()) {
+  for (const ReceiverSurface& r : prepared.receivers()) {
     normals.push_back(r.normal);
     const auto found = std::find(emitting_layers_.begin(), emitting_layers_.end(), r.layer);
     slot_of_surface.push_back(found == emitting_layers_.end() ? -1 : static_cast<int>(found - emitting_layers_.begin()));
   }
-  const HrLinkGather gather(h, data_.links, normals, slot_of_surface, slots, state.rays(),
-                            state.visibility().ray_epsilon_m);
+  const HrLinkGather gather(h, data_.links, normals, slot_of_surface, slots, prepared.rays(),
+                            prepared.visibility().ray_epsilon_m);
   std::vector<std::int32_t> links_in(h.size(), 0);
   for (const HrLink& l : data_.links) ++links_in[static_cast<std::size_t>(l.receiver)];
   for (const HrSourceLink& l : data_.source_links) ++links_in[static_cast<std::size_t>(l.receiver)];
 
   MultiBlockResult result;
-  result.field_data = result_field_data(state);
+  result.field_data = result_field_data(prepared, stats);
   for (std::size_t layer = 0; layer < scene.layers.size(); ++layer) {
     PolygonMeshBlock block;
     block.name = scene.layers[layer].name;
     block.cell_offsets.push_back(0);
     bool any_surface = false;
-    for (const ReceiverSurface& r : state.receivers()) {
+    for (const ReceiverSurface& r : prepared.receivers()) {
       if (r.layer != static_cast<int>(layer) || !r.active()) continue;
       any_surface = true;
       std::vector<std::int32_t> leaves;
@@ -232,12 +232,12 @@ MultiBlockResult HrSolution::result_blocks(const SolverState& state) const {
 
 // interaction_meshes.vtm for HR: per emitting layer, the receiver nodes of that layer's links
 // (HR's mesh for that light), with the irradiance those links carry to each node.
-MultiBlockResult HrSolution::mesh_blocks(const SolverState& state) const {
+MultiBlockResult HrSolution::mesh_blocks(const PreparedScene& prepared, const Stats& stats) const {
   const HrHierarchy& h = data_.hierarchy;
   const auto nb = static_cast<std::size_t>(h.bands());
-  const auto& weights = state.photopic_weights();
+  const auto& weights = prepared.photopic_weights();
   MultiBlockResult result;
-  result.field_data = result_field_data(state);
+  result.field_data = result_field_data(prepared, stats);
   for (int layer : emitting_layers_) {
     std::vector<double> e(h.size() * nb, 0.0);
     std::vector<std::int32_t> count(h.size(), 0);
@@ -255,7 +255,7 @@ MultiBlockResult HrSolution::mesh_blocks(const SolverState& state) const {
       ++count[static_cast<std::size_t>(link.receiver)];
     }
     PolygonMeshBlock block;
-    const std::string& name = state.scene().layers[static_cast<std::size_t>(layer)].name;
+    const std::string& name = prepared.scene().layers[static_cast<std::size_t>(layer)].name;
     block.name = name;
     block.cell_offsets.push_back(0);
     for (std::size_t n = 0; n < h.size(); ++n) {
@@ -271,7 +271,7 @@ MultiBlockResult HrSolution::mesh_blocks(const SolverState& state) const {
       block.cell_offsets.push_back(static_cast<int>(block.connectivity.size()));
       array(block.cell_arrays, "surface_id", true).values.push_back(node.surface);
       array(block.cell_arrays, "layer_id", true)
-          .values.push_back(state.receivers()[static_cast<std::size_t>(node.surface)].layer);
+          .values.push_back(prepared.receivers()[static_cast<std::size_t>(node.surface)].layer);
       array(block.cell_arrays, "depth", true).values.push_back(node.depth);
       array(block.cell_arrays, "area_m2").values.push_back(node.area_m2);
       array(block.cell_arrays, "samples", true).values.push_back(0);  // HR keeps no extra samples
@@ -301,13 +301,13 @@ void HrSolution::fill_stats(Stats& stats) const {
     stats.memory_bytes.links += sizeof(HrSourceLink) + l.irradiance.capacity() * sizeof(float);
   stats.memory_bytes.samples = 0;
   stats.memory_bytes.meshes = 0;
-  stats.memory_bytes.acceleration_structure = state_.rays().memory_bytes();
-  stats.rays_cast = state_.rays().rays_cast();
+  stats.memory_bytes.acceleration_structure = scene_.rays().memory_bytes();
+  stats.rays_cast = scene_.rays().rays_cast();
   std::map<std::string, std::map<std::string, double>> per_layer;
   for (const HrLink& l : data_.links)
-    per_layer[state_.scene().layers[static_cast<std::size_t>(source_layer(l))].name]["links"] += 1;
+    per_layer[scene_.scene().layers[static_cast<std::size_t>(source_layer(l))].name]["links"] += 1;
   for (const HrSourceLink& l : data_.source_links)
-    per_layer[state_.scene().layers[static_cast<std::size_t>(l.layer)].name]["links"] += 1;
+    per_layer[scene_.scene().layers[static_cast<std::size_t>(l.layer)].name]["links"] += 1;
   stats.per_layer = std::move(per_layer);
 }
 

@@ -13,12 +13,12 @@ namespace imrad {
 
 class HrSolution final : public SurfaceSolution {
  public:
-  HrSolution(const SolverState& state, HrSolveResult result);
+  HrSolution(const PreparedScene& scene, HrSolveResult result);
 
   std::shared_ptr<const EmitterSurfaceTree> emitter_tree(int surface) const override;
   std::vector<int> emitting_layers() const override { return emitting_layers_; }
-  MultiBlockResult result_blocks(const SolverState& state) const override;
-  MultiBlockResult mesh_blocks(const SolverState& state) const override;
+  MultiBlockResult result_blocks(const PreparedScene& scene, const Stats& stats) const override;
+  MultiBlockResult mesh_blocks(const PreparedScene& scene, const Stats& stats) const override;
 
   const HrSolveResult& data() const { return data_; }
   // patches, links, memory by structure, per-layer link counts.
@@ -29,7 +29,7 @@ class HrSolution final : public SurfaceSolution {
   std::vector<double> layer_direct_irradiance(int layer) const;
   int source_layer(const HrLink& link) const;
 
-  const SolverState& state_;
+  const PreparedScene& scene_;
   HrSolveResult data_;
   std::vector<int> emitting_layers_;
 };

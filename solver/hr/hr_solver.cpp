@@ -8,6 +8,7 @@
 #include <cmath>
 
 #include "solver/hr/hr_solution.hpp"
+#include "solver/shooting/direct_emitters.hpp"
 
 namespace imrad {
 namespace {
@@ -23,19 +24,20 @@ double seconds_since(Clock::time_point t) {
 
 class HrRun {
  public:
-  HrRun(SolverState& state, const HrSettings& settings, const ProgressCallback& progress)
-      : state_(state), settings_(settings), progress_(progress), start_(Clock::now()) {
-    result_.hierarchy = HrHierarchy(state.bands());
+  HrRun(const PreparedScene& scene, Stats& stats, const HrSettings& settings,
+        const ProgressCallback& progress)
+      : scene_(scene), stats_(stats), settings_(settings), progress_(progress), start_(Clock::now()) {
+    result_.hierarchy = HrHierarchy(scene.bands());
   }
 
   HrSolveResult run();
 
  private:
   const Vec3& normal(std::int32_t n) const {
-    return state_.receivers()[static_cast<std::size_t>(h().node(n).surface)].normal;
+    return scene_.receivers()[static_cast<std::size_t>(h().node(n).surface)].normal;
   }
   const ReceiverSurface& receiver(std::int32_t n) const {
-    return state_.receivers()[static_cast<std::size_t>(h().node(n).surface)];
+    return scene_.receivers()[static_cast<std::size_t>(h().node(n).surface)];
   }
   HrHierarchy& h() { return result_.hierarchy; }
   const HrHierarchy& h() const { return result_.hierarchy; }
@@ -43,7 +45,7 @@ class HrRun {
     return h().node(n).area_m2 > 2.0 * settings_.min_area_m2 && h().node(n).depth < settings_.max_depth;
   }
   double photometric(std::span<const double> bands) const {
-    return photometric_value(bands, state_.photopic_weights());
+    return photometric_value(bands, scene_.photopic_weights());
   }
   void report(const std::string& phase, std::size_t done, std::size_t total, int sweep, double ratio);
 
@@ -53,7 +55,9 @@ class HrRun {
   double sweep();
   void sort_links();
 
-  SolverState& state_;
+  const PreparedScene& scene_;
+  Stats& stats_;
+  GatherSettings gather_;
   HrSettings settings_;
   const ProgressCallback& progress_;
   Clock::time_point start_;
@@ -80,7 +84,7 @@ void HrRun::report(const std::string& phase, std::size_t done, std::size_t total
 
 void HrRun::build_roots() {
   double area_m2 = 0.0;
-  for (const ReceiverSurface& r : state_.receivers()) {
+  for (const ReceiverSurface& r : scene_.receivers()) {
     if (!r.active()) continue;
     for (const Polygon& piece : r.pieces) {
       const std::int32_t n = h().add_root(piece, r.normal, r.surface_id);
@@ -88,7 +92,7 @@ void HrRun::build_roots() {
     }
     area_m2 += r.area_m2;
   }
-  source_flux_lm_ = state_.total_source_flux_lm();
+  source_flux_lm_ = scene_.total_source_flux_lm();
   result_.reference_lux = area_m2 > 0.0 ? source_flux_lm_ / area_m2 : 0.0;
 }
 
@@ -101,17 +105,17 @@ void HrRun::build_source_links() {
   };
   std::vector<int> layers;
   std::vector<EmitterSet> sets;
-  for (std::size_t l = 0; l < state_.layer_count(); ++l) {
-    EmitterSet set = state_.emitter_set(static_cast<int>(l), false);
+  for (std::size_t l = 0; l < scene_.layer_count(); ++l) {
+    EmitterSet set = direct_emitter_set(scene_, static_cast<int>(l), nullptr);
     set.surfaces.clear();  // luminous surfaces are nodes of the hierarchy, linked like any other
-    if (set.luminaires.empty() && set.natural.part == NaturalLight::Part::none) continue;
+    if (set.luminaires.empty() && set.natural.part == NaturalPart::none) continue;
     layers.push_back(static_cast<int>(l));
     sets.push_back(std::move(set));
   }
   std::vector<Pending> wave;
   for (std::int32_t r : h().roots())
     for (std::size_t k = 0; k < sets.size(); ++k) wave.push_back({r, static_cast<int>(k)});
-  const auto nb = static_cast<std::size_t>(state_.bands());
+  const auto nb = static_cast<std::size_t>(scene_.bands());
   const double threshold_lux = settings_.epsilon * result_.reference_lux;
   while (!wave.empty()) {
     std::vector<HrSourceLink> evaluated(wave.size());
@@ -120,9 +124,9 @@ void HrRun::build_source_links() {
     tbb::parallel_for(std::size_t{0}, wave.size(), [&](std::size_t i) {
       const HrNode& node = h().node(wave[i].node);
       CullCounters cull;
-      EmitterIlluminance source(sets[static_cast<std::size_t>(wave[i].set)], state_.bands(),
-                                normal(wave[i].node), {node.polygon}, -1, state_.rays(),
-                                state_.visibility(), state_.gather(), cull, state_.occluders());
+      EmitterIlluminance source(sets[static_cast<std::size_t>(wave[i].set)], scene_.bands(),
+                                normal(wave[i].node), {node.polygon}, -1, scene_.rays(),
+                                scene_.visibility(), gather_, cull, scene_.occluders());
       if (source.nothing_reaches()) return;
       const WeightedPoints samples = hr_source_sample_points(node, kSourceSampleSpacing_m);
       const std::vector<Vec3>& points = samples.points;
@@ -220,12 +224,12 @@ bool HrRun::refine_surface_links(bool initial) {
     wave = std::move(next);
     next.clear();
   }
-  const double epsilon_m = state_.visibility().ray_epsilon_m;
+  const double epsilon_m = scene_.visibility().ray_epsilon_m;
   while (!wave.empty()) {
     tbb::parallel_for(std::size_t{0}, wave.size(), [&](std::size_t i) {
       HrLink& link = wave[i];
       evaluate_surface_link(h().node(link.receiver), normal(link.receiver), h().node(link.source),
-                            normal(link.source), state_.rays(), epsilon_m,
+                            normal(link.source), scene_.rays(), epsilon_m,
                             settings_.visibility_rays, link);
     });
     for (const HrLink& link : wave) {
@@ -264,7 +268,7 @@ void HrRun::sort_links() {
 // irradiance pushed down to the leaves, B = ρE + M there, pulled up as area-weighted means.
 // Returns Σ_leaves A |ΔB| (photometric lm).
 double HrRun::sweep() {
-  const auto nb = static_cast<std::size_t>(state_.bands());
+  const auto nb = static_cast<std::size_t>(scene_.bands());
   HrHierarchy& hh = h();
   tbb::parallel_for(std::size_t{0}, hh.size(), [&](std::size_t q) {
     const auto g = hh.gathered(static_cast<std::int32_t>(q));
@@ -281,11 +285,13 @@ double HrRun::sweep() {
     }
   });
   result_.last_change_lm.assign(hh.size(), 0.0);
-  const auto& weights = state_.photopic_weights();
-  // Push-pull per root; roots are independent subtrees.
+  const auto& weights = scene_.photopic_weights();
+  // Push-pull per root; roots are independent subtrees. The change is summed in a fixed
+  // order (deterministic reduce, fixed grain): the sweep count, and so the result, must not
+  // depend on how threads split the roots.
   const std::vector<std::int32_t>& roots = hh.roots();
-  return tbb::parallel_reduce(
-      tbb::blocked_range<std::size_t>(0, roots.size()), 0.0,
+  return tbb::parallel_deterministic_reduce(
+      tbb::blocked_range<std::size_t>(0, roots.size(), 16), 0.0,
       [&](const tbb::blocked_range<std::size_t>& range, double change) {
         std::vector<double> down(nb, 0.0);
         for (std::size_t r = range.begin(); r != range.end(); ++r) {
@@ -301,7 +307,7 @@ double HrRun::sweep() {
               for (std::size_t b = 0; b < nb; ++b)
                 e[b] = g[b] + (node.parent >= 0 ? hh.irradiance(node.parent)[b] : 0.0);
               if (node.leaf()) {
-                const ReceiverSurface& s = state_.receivers()[static_cast<std::size_t>(node.surface)];
+                const ReceiverSurface& s = scene_.receivers()[static_cast<std::size_t>(node.surface)];
                 const auto bb = hh.radiosity(n);
                 double delta = 0.0;
                 for (std::size_t b = 0; b < nb; ++b) {
@@ -333,7 +339,7 @@ double HrRun::sweep() {
 }
 
 HrSolveResult HrRun::run() {
-  Stats& stats = state_.stats();
+  Stats& stats = stats_;
   stats.method = "hr";
   const auto links_start = Clock::now();
   build_roots();
@@ -388,11 +394,12 @@ HrSettings hr_settings_from(const SolverSettings& settings) {
   return hr;
 }
 
-void solve_hr(SolverState& state, const HrSettings& settings, const ProgressCallback& progress) {
-  HrRun run(state, settings, progress);
-  auto solution = std::make_shared<HrSolution>(state, run.run());
-  solution->fill_stats(state.stats());
-  state.set_surface_solution(std::move(solution));
+std::shared_ptr<HrSolution> solve_hr(const PreparedScene& scene, const HrSettings& settings,
+                                     const ProgressCallback& progress, Stats& stats) {
+  HrRun run(scene, stats, settings, progress);
+  auto solution = std::make_shared<HrSolution>(scene, run.run());
+  solution->fill_stats(stats);
+  return solution;
 }
 
 }  // namespace imrad

@@ -8,7 +8,8 @@
 
 #include "solver/hr/hr_links.hpp"
 #include "solver/progress.hpp"
-#include "solver/shooting/solver_state.hpp"
+#include "solver/prepared/prepared_scene.hpp"
+#include "solver/stats.hpp"
 
 namespace imrad {
 
@@ -20,9 +21,13 @@ struct HrSolveResult {
   double reference_lux = 0.0;                 // E_ref = Φ_sources / A_receivers
 };
 
-// Solves `state`'s scene by HR and installs the solution on the state (set_surface_solution),
-// so probes, grids and result blocks come from it. Fills stats (method "hr", links, memory).
-void solve_hr(SolverState& state, const HrSettings& settings, const ProgressCallback& progress);
+class HrSolution;
+
+// Solves the scene by HR. Fills `stats` (method "hr", links, memory). The solution lives on
+// the scene it was solved on: set on an ImState of that scene (set_surface_solution), probes,
+// grids and result blocks come from it.
+std::shared_ptr<HrSolution> solve_hr(const PreparedScene& scene, const HrSettings& settings,
+                                     const ProgressCallback& progress, Stats& stats);
 
 // The settings the scene's solver block and imrad's defaults give (ε = relative_error,
 // A_ε = (min_sample_distance · min(1, ε / 1%))², convergence).

@@ -11,7 +11,7 @@
 
 #include "solver/geometry/vec.hpp"
 #include "solver/photometry/sky_patches.hpp"
-#include "solver/scene/scene.hpp"
+#include "solver/photometry/sky_spec.hpp"
 
 namespace imrad {
 

@@ -3,7 +3,7 @@
 // a local civil date and time (SPEC.md §2 "sky", sun by position).
 #include <string>
 
-#include "solver/scene/scene.hpp"
+#include "solver/photometry/sky_spec.hpp"
 
 namespace imrad {
 

@@ -22,18 +22,18 @@ std::size_t pick(const std::vector<double>& cdf, double u) {
 
 }  // namespace
 
-PathEstimator::PathEstimator(const SolverState& state, const std::vector<int>& column_layers,
+PathEstimator::PathEstimator(const PreparedScene& prepared, const std::vector<int>& column_layers,
                              const PathSettings& settings)
-    : state_(state),
+    : prepared_(prepared),
       settings_(settings),
       column_count_(column_layers.size()),
-      weights_(state.photopic_weights()) {
-  std::vector<int> column_of_layer(state.layer_count(), -1);
+      weights_(prepared.photopic_weights()) {
+  std::vector<int> column_of_layer(prepared.layer_count(), -1);
   for (std::size_t c = 0; c < column_layers.size(); ++c)
     column_of_layer[static_cast<std::size_t>(column_layers[c])] = static_cast<int>(c);
 
   // Our own BVH over the active receivers, remembering each polygon's surface.
-  const std::vector<ReceiverSurface>& receivers = state.receivers();
+  const std::vector<ReceiverSurface>& receivers = prepared.receivers();
   std::vector<Polygon> polygons;
   surface_column_.assign(receivers.size(), -1);
   for (std::size_t i = 0; i < receivers.size(); ++i) {
@@ -67,15 +67,15 @@ PathEstimator::PathEstimator(const SolverState& state, const std::vector<int>& c
   }
   for (LuminousPiece& l : luminous_) l.probability = l.photometric_exitance_lm_m2 * l.shape.area_m2 / flux;
 
-  for (std::size_t l = 0; l < state.layer_count(); ++l) {
+  for (std::size_t l = 0; l < prepared.layer_count(); ++l) {
     const int column = column_of(column_of_layer, static_cast<int>(l));
     if (column < 0) continue;
-    for (const LuminaireEmitter& e : state.layer(static_cast<int>(l)).luminaires)
+    for (const LuminaireEmitter& e : prepared.layer(static_cast<int>(l)).luminaires)
       if (e.luminaire.distribution.total_flux_lm() > 0.0) luminaires_.push_back({&e, column});
   }
 
-  sky_ = state.sky();
-  const Scene& scene = state.scene();
+  sky_ = prepared.sky();
+  const Scene& scene = prepared.scene();
   if (sky_ != nullptr && scene.sky) {
     // The ground counts as the sky's even when the sky itself is dark (sun only).
     if (sky_->diffuse_horizontal_lux() > 0.0 || sky_->ground_luminance_cd_m2() > 0.0)
@@ -83,9 +83,9 @@ PathEstimator::PathEstimator(const SolverState& state, const std::vector<int>& c
     if (sky_->has_sun()) sun_column_ = column_of(column_of_layer, scene.find_layer(scene.sky->sun_layer));
   }
   sun_cos_max_ = std::cos(kSunAngularRadiusDeg * kPi / 180.0);
-  if (settings_.sun_patches && sun_column_ >= 0) sun_patches_ = SunPatchSampler(state.portals());
-  epsilon_m_ = state.visibility().ray_epsilon_m;
-  far_m_ = 100.0 * state.scene_diameter_m();
+  if (settings_.sun_patches && sun_column_ >= 0) sun_patches_ = SunPatchSampler(prepared.portals());
+  epsilon_m_ = prepared.visibility().ray_epsilon_m;
+  far_m_ = 100.0 * prepared.scene_diameter_m();
 }
 
 PathEstimator::~PathEstimator() = default;
@@ -104,7 +104,7 @@ double PathEstimator::weighted(const std::vector<double>& beta) const {
 }
 
 double PathEstimator::transmittance(const Vec3& x, const Vec3& direction, double t_far) const {
-  const std::vector<PortalOpening>& portals = state_.portals();
+  const std::vector<PortalOpening>& portals = prepared_.portals();
   if (portals.empty()) return 1.0;
   // Portals are not in the BVH: light crossing one is attenuated by its transmittance.
   return cross_portals(portals, x, direction, epsilon_m_, t_far).transmittance;
@@ -223,7 +223,7 @@ void PathEstimator::sun_patch_event(const Vec3& x, const Vec3& n, int depth, int
   const RayHit hit = rays_->intersect(ShadowRay{w, -d, epsilon_m_, far_m_});
   if (!hit.hit()) return;
   const Blocker& blocker = blockers_[static_cast<std::size_t>(hit.polygon)];
-  const ReceiverSurface& surface = state_.receivers()[static_cast<std::size_t>(blocker.surface)];
+  const ReceiverSurface& surface = prepared_.receivers()[static_cast<std::size_t>(blocker.surface)];
   const Vec3& n_y = surface.normal;
   const double cos_i = n_y.dot(sun);  // as the sun's next event at y weighs it
   if (!(n_y.dot(d) > 0.0) || !(cos_i > 0.0)) return;
@@ -258,8 +258,8 @@ void PathEstimator::sun_patch_event(const Vec3& x, const Vec3& n, int depth, int
 
 void PathEstimator::trace(const Vec3& position, const Vec3& normal, PathRng& rng,
                           PathScratch& scratch, std::span<double> out) const {
-  const std::vector<ReceiverSurface>& receivers = state_.receivers();
-  const std::vector<PortalOpening>& portals = state_.portals();
+  const std::vector<ReceiverSurface>& receivers = prepared_.receivers();
+  const std::vector<PortalOpening>& portals = prepared_.portals();
   const bool portal_sky = sky_column_ >= 0 && !portals.empty();
   std::vector<double>& beta = scratch.beta;
   beta.assign(weights_.size(), 1.0);

@@ -1,6 +1,6 @@
 #pragma once
-// One path of the path-traced reference (docs/reference.md): from a probe point, cosine-
-// weighted bounces off the Lambertian receivers of a SolverState, with next-event estimation
+// One path of the path-traced reference (docs/maintainer/reference.md): from a probe point, cosine-
+// weighted bounces off the Lambertian receivers of a ImState, with next-event estimation
 // at every vertex towards the luminaires, the luminous surfaces, the sun and (through portals)
 // the sky. Light is credited to the layer it arrives from at the probe: the luminaire, sky or
 // sun for direct light, else the layer of the first surface the path hits. With portals and a
@@ -13,7 +13,7 @@
 #include "solver/reference/path_rng.hpp"
 #include "solver/reference/portal_sampler.hpp"
 #include "solver/reference/sun_patch_sampler.hpp"
-#include "solver/shooting/solver_state.hpp"
+#include "solver/prepared/prepared_scene.hpp"
 
 namespace imrad {
 
@@ -41,7 +41,7 @@ class PathEstimator {
  public:
   // `column_layers`: the layers results are split into, in column order (others get nothing;
   // a path whose first surface is in none of them is dropped).
-  PathEstimator(const SolverState& state, const std::vector<int>& column_layers,
+  PathEstimator(const PreparedScene& prepared, const std::vector<int>& column_layers,
                 const PathSettings& settings);
   ~PathEstimator();
   PathEstimator(const PathEstimator&) = delete;
@@ -85,7 +85,7 @@ class PathEstimator {
   int sky_samples(int depth) const { return depth == 0 ? settings_.probe_sky_samples : 1; }
   int patch_samples(int depth) const { return depth == 0 ? settings_.probe_patch_samples : 1; }
 
-  const SolverState& state_;
+  const PreparedScene& prepared_;
   PathSettings settings_;
   std::size_t column_count_ = 0;
   std::vector<double> weights_;

@@ -47,24 +47,24 @@ struct RunningStats {
 
 }  // namespace
 
-std::vector<int> reference_layers(const SolverState& state) {
-  const Scene& scene = state.scene();
-  const SkyModel* sky = state.sky();
+std::vector<int> reference_layers(const PreparedScene& prepared) {
+  const Scene& scene = prepared.scene();
+  const SkyModel* sky = prepared.sky();
   int sky_layer = -1;
   if (sky != nullptr && scene.sky && sky->ground_luminance_cd_m2() > 0.0)
     sky_layer = scene.find_layer(scene.sky->sky_layer);  // the ground lights even a dark sky
   std::vector<int> out;
-  for (std::size_t l = 0; l < state.layer_count(); ++l) {
+  for (std::size_t l = 0; l < prepared.layer_count(); ++l) {
     const int layer = static_cast<int>(l);
-    bool emits = state.layer_has_sources(layer) || layer == sky_layer;
-    for (const ReceiverSurface& r : state.receivers())
+    bool emits = prepared.layer_has_sources(layer) || layer == sky_layer;
+    for (const ReceiverSurface& r : prepared.receivers())
       emits = emits || (r.layer == layer && r.active() && r.reflects());
     if (emits) out.push_back(layer);
   }
   return out;
 }
 
-ReferenceResult trace_reference(const SolverState& state, const std::vector<ProbePoint>& points,
+ReferenceResult trace_reference(const PreparedScene& prepared, const std::vector<ProbePoint>& points,
                                 const ReferenceSettings& settings) {
   if (settings.samples < 2)
     throw std::invalid_argument("the reference needs at least 2 samples per point");
@@ -76,10 +76,10 @@ ReferenceResult trace_reference(const SolverState& state, const std::vector<Prob
   };
 
   ReferenceResult result;
-  result.layers = reference_layers(state);
+  result.layers = reference_layers(prepared);
   for (int l : result.layers)
-    result.layer_names.push_back(state.scene().layers[static_cast<std::size_t>(l)].name);
-  const PathEstimator estimator(state, result.layers, settings.path);
+    result.layer_names.push_back(prepared.scene().layers[static_cast<std::size_t>(l)].name);
+  const PathEstimator estimator(prepared, result.layers, settings.path);
   const std::size_t columns = estimator.columns();
   const std::size_t stats_columns = columns + 1;  // the layers, then the total
 

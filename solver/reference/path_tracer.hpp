@@ -1,5 +1,5 @@
 #pragma once
-// The path-traced illuminance reference (docs/reference.md): Monte Carlo illuminance at probe
+// The path-traced illuminance reference (docs/maintainer/reference.md): Monte Carlo illuminance at probe
 // points, per emitting layer, with a standard error for every value; independent of any mesh,
 // the ground truth the interaction-mesh solver and the HR baseline are measured against.
 #include <cstdint>
@@ -8,7 +8,7 @@
 
 #include "solver/progress.hpp"
 #include "solver/reference/path_estimator.hpp"
-#include "solver/results_builder.hpp"
+#include "solver/results/results_builder.hpp"
 
 namespace imrad {
 
@@ -43,12 +43,12 @@ struct ReferenceResult {
 // The layers the reference splits light into, the ones `imrad probe` reports for a solved
 // state: layers with sources (luminaires, luminous surfaces, sky, sun) and layers with a
 // reflecting surface (the probe lists those once they have shot).
-std::vector<int> reference_layers(const SolverState& state);
+std::vector<int> reference_layers(const PreparedScene& prepared);
 
 // Traces settings.samples paths from every point (light arriving on the side its unit normal
 // faces). The standard error is that of the mean of independent paths: √(s² / N).
 // Throws std::invalid_argument for samples < 2 or samples_per_block < 1.
-ReferenceResult trace_reference(const SolverState& state, const std::vector<ProbePoint>& points,
+ReferenceResult trace_reference(const PreparedScene& prepared, const std::vector<ProbePoint>& points,
                                 const ReferenceSettings& settings);
 
 }  // namespace imrad

@@ -1,5 +1,5 @@
 #pragma once
-// The sun's patches for the path-traced reference (docs/reference.md): for one direction d
+// The sun's patches for the path-traced reference (docs/maintainer/reference.md): for one direction d
 // inside the sun's disc, the parallel beam entering through the portals is sampled uniformly in
 // its cross-section (a portal piece chosen ∝ A_w |n_w·d|, a uniform point on it); traced along
 // −d into the room, the beam's first hits are the sunlit points. A point y with normal n_y is

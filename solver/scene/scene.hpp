@@ -8,6 +8,7 @@
 
 #include "solver/geometry/vec.hpp"
 #include "solver/photometry/photometric_data.hpp"
+#include "solver/photometry/sky_spec.hpp"
 
 namespace imrad {
 
@@ -55,26 +56,6 @@ struct Luminaire {
   std::vector<double> spectrum;     // per band relative values (filled for every kind)
 };
 
-struct SunSpec {
-  bool by_position = false;  // true: latitude/longitude/datetime given, altitude computed later
-  double altitude_deg = 0.0;
-  double azimuth_deg = 180.0;  // clockwise from north (+y) towards east (+x)
-  double latitude_deg = 0.0, longitude_deg = 0.0, utc_offset_h = 0.0;
-  std::string datetime;  // ISO "2026-06-21T12:00"
-  double direct_normal_lux = 0.0;
-};
-
-struct SkySpec {
-  // 1..15 = CIE standard general skies; 0 = "uniform"; -1 = "overcast-1955".
-  int type = 1;
-  std::string type_name;  // as written in the scene
-  double diffuse_horizontal_lux = 0.0;
-  std::optional<SunSpec> sun;
-  double ground_reflectance = 0.2;
-  std::string sky_layer = "sky";
-  std::string sun_layer = "sun";
-};
-
 struct GridSpec {
   std::string name;
   Vec3 origin = Vec3::Zero(), u = Vec3::UnitX(), v = Vec3::UnitY();
@@ -96,25 +77,6 @@ struct SolverSettings {
   unsigned seed = 1;
 };
 
-// A dynamic change as written in the scene; validated by io, applied by solver/dynamic.
-struct ChangeSpec {
-  std::string op;  // set_reflectance, scale_flux, set_spectrum, set_photometry, aim, set_sun,
-                   // set_sky, remove, add, move, lumens
-  std::string json_path;  // "changes[2]" for messages
-  std::string layer, luminaire;
-  std::vector<double> values;  // value (per band), factor, aim, translate, ...
-  std::string text;            // spectrum name, photometry path
-  std::optional<PhotometricData> photometry;
-  std::optional<SunSpec> sun;
-  std::optional<SkySpec> sky;
-  std::string raw_json;  // the entry as written, for ops a later issue implements
-  // "add": the new surfaces (ids unset), their layer and material indices referring to
-  // these tables (the scene's as they stood, plus what the geometry entry defined).
-  std::vector<InputSurface> added_surfaces;
-  std::vector<Layer> added_layer_table;
-  std::vector<Material> added_material_table;
-};
-
 struct Scene {
   std::string name;
   std::string source_path;  // the scene file
@@ -126,7 +88,6 @@ struct Scene {
   std::optional<SkySpec> sky;
   std::vector<GridSpec> grids;
   SolverSettings solver;
-  std::vector<ChangeSpec> changes;
 
   int band_count() const { return static_cast<int>(spectrum.bands_nm.size()); }
   int find_layer(const std::string& layer_name) const {

@@ -60,14 +60,14 @@ EmitterIlluminance::EmitterIlluminance(const EmitterSet& set, int bands, const V
     luminaires_.push_back(l);
   }
   natural_ = set.natural;
-  if (natural_.part == NaturalLight::Part::sun) {
+  if (natural_.part == NaturalPart::sun) {
     // No sun: nothing. A receiver facing away from the sun: culled.
     if (!natural_.sky->has_sun() || normal.dot(natural_.sky->sun_direction()) <= 0.0) {
-      natural_.part = NaturalLight::Part::none;
+      natural_.part = NaturalPart::none;
       ++cull.natural_light;
     }
   }
-  if (natural_.part != NaturalLight::Part::none && !receiver_pieces.empty() && natural_.portals &&
+  if (natural_.part != NaturalPart::none && !receiver_pieces.empty() && natural_.portals &&
       !natural_.portals->empty()) {
     // With portals, daylight arrives only through them: a receiver behind every portal's
     // plane (outside the room), or with every portal behind its own plane, sees none.
@@ -78,12 +78,12 @@ EmitterIlluminance::EmitterIlluminance(const EmitterSet& set, int bands, const V
       sees_a_portal = sees_a_portal || (receiver_inside && portal_in_front && !occluded({p.polygon}));
     }
     if (!sees_a_portal) {
-      natural_.part = NaturalLight::Part::none;
+      natural_.part = NaturalPart::none;
       ++cull.natural_light;
     }
   }
   // A receiver's sky view is kept per point (a probe's, exclude_surface −1, is not).
-  if (natural_.part == NaturalLight::Part::sky && natural_.sky_views != nullptr && natural_.portals != nullptr &&
+  if (natural_.part == NaturalPart::sky && natural_.sky_views != nullptr && natural_.portals != nullptr &&
       !natural_.portals->empty() && exclude_surface >= 0)
     sky_view_shard_ = &natural_.sky_views->shard(exclude_surface);
   for (const auto& tree : set.surfaces) {
@@ -109,7 +109,7 @@ void EmitterIlluminance::only_through(const ObjectShadowCaster& rays) {
   if (boxes.empty()) {  // no object: it changes nothing
     luminaires_.clear();
     surfaces_.clear();
-    natural_.part = NaturalLight::Part::none;
+    natural_.part = NaturalPart::none;
     return;
   }
   if (receiver_box_.isEmpty()) return;
@@ -261,13 +261,13 @@ void EmitterIlluminance::evaluate(std::span<const Vec3> points, std::span<double
       const double natural_lux = sky_view_illuminance_lux(*view, *natural_.sky);
       for (std::size_t b = 0; b < nb; ++b) out[i * nb + b] += natural_lux;
     }
-  } else if (natural_.part != NaturalLight::Part::none) {
+  } else if (natural_.part != NaturalPart::none) {
     static const std::vector<PortalOpening> kNoPortals;
     const auto& portals = natural_.portals ? *natural_.portals : kNoPortals;
     for (std::size_t i = 0; i < points.size(); ++i) {
       // Sky and sun are grey: the same photometric value in every band.
       const double natural_lux =
-          natural_.part == NaturalLight::Part::sky
+          natural_.part == NaturalPart::sky
               ? sky_illuminance_lux(points[i], normal_, *natural_.sky, rays_, natural_.sky_sampling,
                                     portals, sky_counters_)
               : sun_illuminance_lux(points[i], normal_, *natural_.sky, rays_, natural_.sun_sampling,

@@ -15,22 +15,15 @@
 #include "solver/kernels/sky_view_cache.hpp"
 #include "solver/kernels/visible_form_factor.hpp"
 #include "solver/mesh/mesh_builder.hpp"
+#include "solver/prepared/layer_sources.hpp"
 #include "solver/raycast/object_shadow_caster.hpp"
 #include "solver/shooting/emitter_tree.hpp"
 
 namespace imrad {
 
-struct LuminaireEmitter {
-  PointLuminaire luminaire;
-  std::vector<double> band_factors;  // spectrum per computed band, Σ w_b s_b = 1
-  std::string name;
-  std::optional<double> lumens;      // as the scene gave it (kept by photometry changes)
-  double spin_deg = 0.0;
-};
-
 // Natural light as a layer: the sky dome (with the ground below the horizon) or the sun.
 struct NaturalLight {
-  enum class Part { none, sky, sun };
+  using Part = NaturalPart;
   Part part = Part::none;
   const SkyModel* sky = nullptr;
   const std::vector<PortalOpening>* portals = nullptr;  // empty: the whole hemisphere is sampled
@@ -45,7 +38,7 @@ struct EmitterSet {
   std::vector<std::shared_ptr<const EmitterSurfaceTree>> surfaces;
   NaturalLight natural;
   bool empty() const {
-    return luminaires.empty() && surfaces.empty() && natural.part == NaturalLight::Part::none;
+    return luminaires.empty() && surfaces.empty() && natural.part == NaturalPart::none;
   }
 };
 
@@ -87,7 +80,7 @@ class EmitterIlluminance final : public PointIlluminance {
   // `rays` must be the caster the gather was built with.
   void only_through(const ObjectShadowCaster& rays);
   bool nothing_reaches() const {
-    return luminaires_.empty() && surfaces_.empty() && natural_.part == NaturalLight::Part::none;
+    return luminaires_.empty() && surfaces_.empty() && natural_.part == NaturalPart::none;
   }
   std::uint64_t shadow_rays() const {
     return shadow_rays_ + counters_.shadow_rays + sky_counters_.sky_rays + sky_counters_.sun_rays;

@@ -34,7 +34,7 @@ struct LastShot {
 
 // What the layer sent at its latest shot, at the scale EnergyConservation gave its meshes
 // (direct light is never rescaled): patches recomputed from it and those kept are of one shot.
-LastShot last_shot_at_mesh_scale(const SolverState& state, int l,
+LastShot last_shot_at_mesh_scale(const ImState& state, int l,
                                  const EnergyConservation& conservation) {
   LastShot out{state.last_shot_emitter_set(l), {}};
   const double scale =
@@ -56,10 +56,10 @@ LastShot last_shot_at_mesh_scale(const SolverState& state, int l,
 // geometry: measured, a whole re-shoot of the office's walls after the table went rescaled
 // by 1.028 where their meshes had 1.019); every IM(l,·) takes the factor. Then res(l,R) where
 // IM(l,R) changed.
-void balance_and_refresh(SolverState& state, int l, const EmitterSet& last_shot,
+void balance_and_refresh(ImState& state, int l, const EmitterSet& last_shot,
                          const std::vector<char>& changed, const EnergyConservation& conservation) {
   LayerRecord& layer = state.layer(l);
-  const auto& receivers = state.receivers();
+  const auto& receivers = state.prepared().receivers();
   double factor = 1.0;
   if (conservation.enabled && !direct_light(last_shot)) {
     double sent_lm = 0.0;
@@ -70,10 +70,10 @@ void balance_and_refresh(SolverState& state, int l, const EmitterSet& last_shot,
   if (factor != 1.0) {
     for (const ReceiverSurface& r : receivers)
       if (InteractionMesh* m = state.mesh_for_update(l, r.surface_id))
-        m->scale(std::vector<double>(static_cast<std::size_t>(state.bands()), factor));
+        m->scale(std::vector<double>(static_cast<std::size_t>(state.prepared().bands()), factor));
     layer.received_lm *= factor;  // the meshes' scale is now factor times what it was
   }
-  const auto& weights = state.photopic_weights();
+  const auto& weights = state.prepared().photopic_weights();
   tbb::parallel_for(std::size_t{0}, receivers.size(), [&](std::size_t i) {
     if (!changed[i] && factor == 1.0) return;
     const ReceiverSurface& r = receivers[i];
@@ -82,41 +82,41 @@ void balance_and_refresh(SolverState& state, int l, const EmitterSet& last_shot,
         residual_flux(state.mesh(l, r.surface_id), state.residual_mesh(l, r.surface_id), r, weights)
             .absolute_lm);
   });
-  if (layer.natural != NaturalLight::Part::none) {
-    layer.source_flux_lm = received_flux_lm(state, l);
-    layer.sent_flux_lm = layer.source_flux_lm;
+  if (state.sources(l).natural != NaturalPart::none) {
+    layer.sent_flux_lm = received_flux_lm(state, l);
+    state.scene_for_change().layer(l).source_flux_lm = layer.sent_flux_lm;
   }
 }
 
 }  // namespace
 
-double reshoot_receivers(SolverState& state, int l, const std::vector<char>& flagged,
+double reshoot_receivers(ImState& state, int l, const std::vector<char>& flagged,
                          const std::function<bool(std::size_t receiver, const Polygon&)>& unchanged,
                          const EnergyConservation& conservation) {
   const auto start = Clock::now();
   const LastShot last = last_shot_at_mesh_scale(state, l, conservation);
-  const auto& receivers = state.receivers();
+  const auto& receivers = state.prepared().receivers();
   const Rebuild rebuild{l, unchanged};
   // At the final threshold, as a whole re-shoot of a change is.
   std::vector<ReceiverOutcome> outcomes =
-      build_meshes(state, last.scaled, state.settings().relative_error, {}, flagged, &rebuild);
+      build_meshes(state, last.scaled, state.prepared().settings().relative_error, {}, flagged, &rebuild);
   for (std::size_t i = 0; i < receivers.size(); ++i)
     if (flagged[i]) state.set_mesh(l, receivers[i].surface_id, std::move(outcomes[i].mesh));
   balance_and_refresh(state, l, last.sent, flagged, conservation);
   return seconds_since(start);
 }
 
-double reshoot_difference(SolverState& state, int l, const std::vector<char>& flagged,
+double reshoot_difference(ImState& state, int l, const std::vector<char>& flagged,
                           std::span<const ObjectChange> changes, const std::vector<char>& whole,
                           const EnergyConservation& conservation) {
   const auto start = Clock::now();
-  if (state.layer(l).natural != NaturalLight::Part::none)
+  if (state.sources(l).natural != NaturalPart::none)
     throw std::logic_error(
         "reshoot_difference: natural light goes through its kept sky views (reshoot_receivers)");
   const LastShot last = last_shot_at_mesh_scale(state, l, conservation);
-  const auto& receivers = state.receivers();
-  const double threshold = state.settings().relative_error;
-  const std::vector<double> ones(static_cast<std::size_t>(state.bands()), 1.0);
+  const auto& receivers = state.prepared().receivers();
+  const double threshold = state.prepared().settings().relative_error;
+  const std::vector<double> ones(static_cast<std::size_t>(state.prepared().bands()), 1.0);
   // ΔIM is refined to the accuracy a whole shot gives IM(l,R), relative to IM(l,R)'s mean
   // illuminance (as a delta shot's), not to ΔIM's own values.
   std::vector<double> floors(receivers.size(), 0.0);
@@ -127,7 +127,7 @@ double reshoot_difference(SolverState& state, int l, const std::vector<char>& fl
     if (const InteractionMesh* m = state.mesh(l, receivers[i].surface_id);
         m && receivers[i].area_m2 > 0.0)
       floors[i] =
-          std::abs(weighted_flux_lm(*m, ones, state.photopic_weights())) / receivers[i].area_m2;
+          std::abs(weighted_flux_lm(*m, ones, state.prepared().photopic_weights())) / receivers[i].area_m2;
   }
   std::vector<std::unique_ptr<InteractionMesh>> sums(receivers.size());
   for (const ObjectChange& change : changes) {

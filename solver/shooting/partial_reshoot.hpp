@@ -23,7 +23,7 @@ namespace imrad {
 // those patches (rebuild_interaction_mesh). Reflected light is then balanced as a whole shot
 // is (`conservation`), every IM(l,·) rescaled by one factor. Returns the wall time.
 double reshoot_receivers(
-    SolverState& state, int l, const std::vector<char>& flagged,
+    ImState& state, int l, const std::vector<char>& flagged,
     const std::function<bool(std::size_t receiver, const Polygon&)>& unchanged = {},
     const EnergyConservation& conservation = {});
 
@@ -46,7 +46,7 @@ struct ObjectChange {
 // segments meet the object's boxes, where a rebuild evaluates every emitter at every point of
 // a patch in a shaft. Reflected light is then balanced as in reshoot_receivers. Returns the
 // wall time in seconds.
-double reshoot_difference(SolverState& state, int l, const std::vector<char>& flagged,
+double reshoot_difference(ImState& state, int l, const std::vector<char>& flagged,
                           std::span<const ObjectChange> changes,
                           const std::vector<char>& whole = {},
                           const EnergyConservation& conservation = {});

@@ -123,9 +123,9 @@ ResidualFlux residual_flux(const InteractionMesh* im, const InteractionMesh* rm,
 
 namespace {
 
-void refresh(SolverState& state, bool all, int emitter, int receivers_of) {
-  const auto& weights = state.photopic_weights();
-  const auto& receivers = state.receivers();
+void refresh(ImState& state, bool all, int emitter, int receivers_of) {
+  const auto& weights = state.prepared().photopic_weights();
+  const auto& receivers = state.prepared().receivers();
   tbb::parallel_for(std::size_t{0}, receivers.size(), [&](std::size_t i) {
     const ReceiverSurface& r = receivers[i];
     for (std::size_t e = 0; e < state.layer_count(); ++e) {
@@ -142,9 +142,9 @@ void refresh(SolverState& state, bool all, int emitter, int receivers_of) {
 
 }  // namespace
 
-void refresh_residues(SolverState& state, int emitter, int receivers_of) {
+void refresh_residues(ImState& state, int emitter, int receivers_of) {
   refresh(state, false, emitter, receivers_of);
 }
-void refresh_all_residues(SolverState& state) { refresh(state, true, -1, -1); }
+void refresh_all_residues(ImState& state) { refresh(state, true, -1, -1); }
 
 }  // namespace imrad

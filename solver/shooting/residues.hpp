@@ -1,7 +1,7 @@
 #pragma once
 // res(E,R) = ρ_R ∫_R |IM(E,R) − RM(E,R)| dA (paper §2.3, Fig. 2.5; SPEC.md §1), photometric lm.
 #include "solver/mesh/interaction_mesh.hpp"
-#include "solver/shooting/solver_state.hpp"
+#include "solver/shooting/im_state.hpp"
 
 namespace imrad {
 
@@ -22,7 +22,7 @@ double weighted_flux_lm(const InteractionMesh& mesh, const std::vector<double>& 
 // res(E,R) recomputed for the pairs a change touched: E = `emitter` on every R (its IM(E,·)
 // changed) and every E on the surfaces of layer `receivers_of` (their ρ or RM changed); −1:
 // none. refresh_all_residues does every pair.
-void refresh_residues(SolverState& state, int emitter, int receivers_of);
-void refresh_all_residues(SolverState& state);
+void refresh_residues(ImState& state, int emitter, int receivers_of);
+void refresh_all_residues(ImState& state);
 
 }  // namespace imrad

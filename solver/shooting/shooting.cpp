@@ -36,7 +36,7 @@ class LitRecorder final : public PointIlluminance {
   PointIlluminance& inner_;
 };
 
-int pick_layer(const SolverState& state) {
+int pick_layer(const ImState& state) {
   int best = -1;
   double best_res = 0.0;
   for (std::size_t l = 0; l < state.layer_count(); ++l) {
@@ -59,19 +59,19 @@ double multigrid_threshold(double residue_ratio, const SolverSettings& settings,
   return std::clamp(fine * std::sqrt(std::max(residue_ratio, 0.0) / 0.01), fine, coarse);
 }
 
-double shoot_layer(SolverState& state, int l, double threshold,
+double shoot_layer(ImState& state, int l, double threshold,
                    const EnergyConservation& conservation) {
   const auto start = Clock::now();
   LayerRecord& layer = state.layer(l);
   // RM(·,R) keeps what R's layer shoots with now (paper: the copy made just before the
   // layer's selection), so res(l,R) for R in l later measures the light l sent to itself.
-  for (int s : layer.surfaces) state.copy_meshes_into_residual(s);
+  for (int s : state.sources(l).surfaces) state.copy_meshes_into_residual(s);
   const EmitterSet sources = state.emitter_set(l, true);
   double sent_lm = 0.0;
   for (const LuminaireEmitter* e : sources.luminaires) sent_lm += e->luminaire.distribution.total_flux_lm();
   for (const auto& t : sources.surfaces) sent_lm += t->flux_lm;
 
-  const auto& receivers = state.receivers();
+  const auto& receivers = state.prepared().receivers();
   std::vector<ReceiverOutcome> outcomes = build_meshes(state, sources, threshold);
   const double raw_lm = outcomes_flux_lm(state, outcomes);
   double factor = 1.0;
@@ -83,10 +83,10 @@ double shoot_layer(SolverState& state, int l, double threshold,
   for (std::size_t i = 0; i < receivers.size(); ++i)
     state.set_mesh(l, receivers[i].surface_id, std::move(outcomes[i].mesh));
   update_residues_after_shot(state, l);
-  if (layer.natural != NaturalLight::Part::none) {
+  if (state.sources(l).natural != NaturalPart::none) {
     // Natural light: what entered the scene is what the surfaces received.
-    layer.source_flux_lm = received_flux_lm(state, l);
-    sent_lm = layer.source_flux_lm;
+    sent_lm = received_flux_lm(state, l);
+    state.scene_for_change().layer(l).source_flux_lm = sent_lm;
   }
   layer.sources_shot = true;
   layer.shots += 1;
@@ -95,7 +95,7 @@ double shoot_layer(SolverState& state, int l, double threshold,
   return seconds_since(start);
 }
 
-double shoot_layer_delta(SolverState& state, int l, double threshold, const EnergyConservation& conservation) {
+double shoot_layer_delta(ImState& state, int l, double threshold, const EnergyConservation& conservation) {
   const auto start = Clock::now();
   LayerRecord& layer = state.layer(l);
   // ρ Σ (IM − RM), taken before RM(·,R) ← IM(·,R) for R in l makes it zero.
@@ -111,11 +111,11 @@ double shoot_layer_delta(SolverState& state, int l, double threshold, const Ener
   // moved, after the sun went from 10° to 3°).
   if (std::abs(sent_lm) < 0.98 * sent_abs_lm)
     parts = {state.delta_emitter_set(l, DeltaPart::positive), state.delta_emitter_set(l, DeltaPart::negative)};
-  for (int s : layer.surfaces) state.copy_meshes_into_residual(s);
+  for (int s : state.sources(l).surfaces) state.copy_meshes_into_residual(s);
 
-  const auto& receivers = state.receivers();
-  const auto& weights = state.photopic_weights();
-  const std::vector<double> ones(static_cast<std::size_t>(state.bands()), 1.0);
+  const auto& receivers = state.prepared().receivers();
+  const auto& weights = state.prepared().photopic_weights();
+  const std::vector<double> ones(static_cast<std::size_t>(state.prepared().bands()), 1.0);
   // ΔIM is refined to the accuracy a full shot at `threshold` gives IM(l,R): relative to
   // IM(l,R)'s mean illuminance, not to ΔIM's own (signed, often crossing zero) values.
   std::vector<double> floors(receivers.size(), 0.0);
@@ -155,11 +155,11 @@ double shoot_layer_delta(SolverState& state, int l, double threshold, const Ener
   return seconds_since(start);
 }
 
-bool layer_reaches(const SolverState& state, int l, std::span<const int> surfaces, bool back_only) {
+bool layer_reaches(const ImState& state, int l, std::span<const int> surfaces, bool back_only) {
   const EmitterSet sources = state.emitter_set(l, true);
   if (sources.empty()) return false;
   for (int s : surfaces) {
-    const ReceiverSurface& r = state.receivers()[static_cast<std::size_t>(s)];
+    const ReceiverSurface& r = state.prepared().receivers()[static_cast<std::size_t>(s)];
     if (!r.active()) continue;
     // The culling a shot does before it builds IM(l,R) (a mesh exists exactly when something
     // passes it), on the front and, as a surface blocks from both sides, on the back.
@@ -169,12 +169,12 @@ bool layer_reaches(const SolverState& state, int l, std::span<const int> surface
     // illuminance at the vertices and the criterion's samples of an unrefined mesh.
     const auto reaches = [&](const Vec3& normal, const std::vector<Polygon>& pieces) {
       CullCounters cull;
-      EmitterIlluminance source(sources, state.bands(), normal, pieces, r.surface_id, state.rays(),
-                                state.visibility(), state.gather(), cull, state.occluders());
+      EmitterIlluminance source(sources, state.prepared().bands(), normal, pieces, r.surface_id, state.prepared().rays(),
+                                state.prepared().visibility(), state.gather(), cull, state.prepared().occluders());
       if (source.nothing_reaches()) return false;
       LitRecorder recorder(source);
       MeshBuildCounters counters;
-      build_interaction_mesh(pieces, normal, recorder, state.refinement(1e9), counters);
+      build_interaction_mesh(pieces, normal, recorder, state.prepared().refinement(1e9), counters);
       return recorder.lit;
     };
     if ((!back_only && reaches(r.normal, r.pieces)) || reaches(-r.normal, back)) return true;
@@ -182,11 +182,11 @@ bool layer_reaches(const SolverState& state, int l, std::span<const int> surface
   return false;
 }
 
-void solve(SolverState& state, const ShootingOptions& options) {
+void solve(ImState& state, const ShootingOptions& options) {
   const auto start = Clock::now();
-  const SolverSettings& settings = state.settings();
+  const SolverSettings& settings = state.prepared().settings();
   Stats& stats = state.stats();
-  const double source_flux = state.total_source_flux_lm();
+  const double source_flux = state.prepared().total_source_flux_lm();
   auto ratio = [&] { return source_flux > 0.0 ? state.total_residue() / source_flux : 0.0; };
   const double target = options.target_ratio > 0.0 ? std::min(settings.convergence, options.target_ratio)
                                                    : settings.convergence;
@@ -201,7 +201,7 @@ void solve(SolverState& state, const ShootingOptions& options) {
     if (options.progress) {
       ProgressEvent e;
       e.phase = phase;
-      e.layer = state.scene().layers[static_cast<std::size_t>(l)].name;
+      e.layer = state.prepared().scene().layers[static_cast<std::size_t>(l)].name;
       e.iteration = iteration;
       e.residue_ratio = stats.convergence_ratio;
       e.threshold = threshold;
@@ -232,15 +232,16 @@ void solve(SolverState& state, const ShootingOptions& options) {
     const int l = pick_layer(state);
     if (l < 0) break;
     const LayerRecord& layer = state.layer(l);
+    const LayerSources& sources = state.sources(l);
     // Sources (direct light) always shoot at the requested threshold.
     schedule = std::min(schedule, multigrid_threshold(ratio(), settings, options));
-    const double threshold = !layer.sources_shot && layer.source_flux_lm > 0.0
+    const double threshold = !layer.sources_shot && sources.source_flux_lm > 0.0
                                  ? settings.relative_error
                                  : schedule;
     // A change's propagation: layers already at the final threshold send only the change.
-    const bool delta = options.delta_shots && layer.shots > 0 && !layer.surfaces.empty() &&
-                       layer.natural == NaturalLight::Part::none &&
-                       (layer.sources_shot || layer.source_flux_lm <= 0.0) &&
+    const bool delta = options.delta_shots && layer.shots > 0 && !sources.surfaces.empty() &&
+                       sources.natural == NaturalPart::none &&
+                       (layer.sources_shot || sources.source_flux_lm <= 0.0) &&
                        layer.last_threshold <= settings.relative_error * (1.0 + 1e-9);
     ++iteration;
     const double shot_s = delta ? shoot_layer_delta(state, l, settings.relative_error)
@@ -286,14 +287,14 @@ void solve(SolverState& state, const ShootingOptions& options) {
   if (options.on_step && (options.every <= 0 || iteration % options.every != 0)) options.on_step(iteration);
 }
 
-void update_mesh_stats(SolverState& state) {
+void update_mesh_stats(ImState& state) {
   Stats& stats = state.stats();
   stats.patches = stats.leaf_patches = stats.sample_points = stats.interaction_meshes = 0;
   stats.per_layer.clear();
   stats.memory_bytes.patches = stats.memory_bytes.samples = stats.memory_bytes.meshes = 0;
   stats.memory_bytes.sky_views = state.sky_views() != nullptr ? state.sky_views()->memory_bytes() : 0;
   for (std::size_t layer = 0; layer < state.layer_count(); ++layer)
-    for (const ReceiverSurface& r : state.receivers()) {
+    for (const ReceiverSurface& r : state.prepared().receivers()) {
       for (const InteractionMesh* m :
            {state.mesh(static_cast<int>(layer), r.surface_id),
             state.residual_mesh(static_cast<int>(layer), r.surface_id)}) {
@@ -303,9 +304,9 @@ void update_mesh_stats(SolverState& state) {
       }
       const InteractionMesh* m = state.mesh(static_cast<int>(layer), r.surface_id);
       if (m == nullptr) continue;
-      auto& per = stats.per_layer[state.scene().layers[layer].name];
+      auto& per = stats.per_layer[state.prepared().scene().layers[layer].name];
       per["shots"] = state.layer(static_cast<int>(layer)).shots;
-      per["source_flux_lm"] = state.layer(static_cast<int>(layer)).source_flux_lm;  // its own emission
+      per["source_flux_lm"] = state.sources(static_cast<int>(layer)).source_flux_lm;  // its own emission
       per["patches"] += static_cast<double>(m->nodes().size());
       per["leaf_patches"] += static_cast<double>(m->leaf_count());
       per["sample_points"] += static_cast<double>(m->sample_points());
@@ -318,14 +319,14 @@ void update_mesh_stats(SolverState& state) {
   stats.memory_bytes.samples = 0;
 }
 
-void update_energy_stats(SolverState& state) {
+void update_energy_stats(ImState& state) {
   Stats& stats = state.stats();
-  const auto& weights = state.photopic_weights();
+  const auto& weights = state.prepared().photopic_weights();
   stats.energy_lm.clear();
   double absorbed = 0.0, received = 0.0, unshot = 0.0, sent = 0.0;
   for (std::size_t l = 0; l < state.layer_count(); ++l) sent += state.layer(static_cast<int>(l)).sent_flux_lm;
   std::vector<double> absorbed_by_layer(state.layer_count(), 0.0);
-  for (const ReceiverSurface& r : state.receivers()) {
+  for (const ReceiverSurface& r : state.prepared().receivers()) {
     if (!r.active()) continue;
     std::vector<double> absorptance(r.reflectance.size());
     for (std::size_t b = 0; b < absorptance.size(); ++b) absorptance[b] = 1.0 - r.reflectance[b];
@@ -343,7 +344,7 @@ void update_energy_stats(SolverState& state) {
   }
   double emitted = 0.0;
   for (std::size_t l = 0; l < state.layer_count(); ++l)
-    if (state.layer(static_cast<int>(l)).sources_shot) emitted += state.layer(static_cast<int>(l)).source_flux_lm;
+    if (state.layer(static_cast<int>(l)).sources_shot) emitted += state.sources(static_cast<int>(l)).source_flux_lm;
   stats.energy_lm["emitted"] = emitted;
   stats.energy_lm["absorbed"] = absorbed;
   // What the layers sent at their latest shots minus what the surfaces received from them:
@@ -353,8 +354,8 @@ void update_energy_stats(SolverState& state) {
   stats.energy_lm["residue"] = state.total_residue();
   stats.energy_lm["balance_error"] = emitted - absorbed - (sent - received) - unshot;
   for (std::size_t l = 0; l < state.layer_count(); ++l)
-    if (!state.layer(static_cast<int>(l)).surfaces.empty())
-      stats.energy_lm["absorbed_" + state.scene().layers[l].name] = absorbed_by_layer[l];
+    if (!state.sources(static_cast<int>(l)).surfaces.empty())
+      stats.energy_lm["absorbed_" + state.prepared().scene().layers[l].name] = absorbed_by_layer[l];
 }
 
 }  // namespace imrad

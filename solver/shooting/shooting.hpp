@@ -5,7 +5,7 @@
 // the loop stops when Σ res / source flux < convergence.
 #include <functional>
 
-#include "solver/shooting/solver_state.hpp"
+#include "solver/shooting/im_state.hpp"
 
 namespace imrad {
 
@@ -73,7 +73,7 @@ double multigrid_threshold(double residue_ratio, const SolverSettings& settings,
 
 // Layer `l` shoots at `threshold`: RM(·,R) ← IM(·,R) for R in l, then IM(l,R) is rebuilt for
 // every receiver R and res(·,·) updated. Returns the wall time in seconds.
-double shoot_layer(SolverState& state, int l, double threshold,
+double shoot_layer(ImState& state, int l, double threshold,
                    const EnergyConservation& conservation = {});
 
 // Propagation after a change (ShootingOptions::delta_shots): RM(·,R) ← IM(·,R) for R in l
@@ -85,7 +85,7 @@ double shoot_layer(SolverState& state, int l, double threshold,
 // the factor of the layer's latest whole shot: that was measured to overshoot, +1.25% after a
 // wall colour change in a box). A change of both signs is shot as its positive and its
 // negative part, each renormalised on its own. Returns the wall time in seconds.
-double shoot_layer_delta(SolverState& state, int l, double threshold,
+double shoot_layer_delta(ImState& state, int l, double threshold,
                          const EnergyConservation& conservation = {});
 
 // Dynamic change "add" (paper §3.3): whether any light of layer `l` reaches one of `surfaces`,
@@ -94,15 +94,15 @@ double shoot_layer_delta(SolverState& state, int l, double threshold,
 // shot's culling, then the layer's illuminance at the points of an unrefined mesh. With
 // `back_only`, only their backs (remove: a layer that lit only the back of a one-sided
 // surface has no mesh on it, yet shadowed what lay beyond).
-bool layer_reaches(const SolverState& state, int l, std::span<const int> surfaces, bool back_only = false);
+bool layer_reaches(const ImState& state, int l, std::span<const int> surfaces, bool back_only = false);
 
 // Runs the loop to convergence (or max_iterations) and fills stats (iterations, ratio, wall
 // times, meshes, memory, energy).
-void solve(SolverState& state, const ShootingOptions& options);
+void solve(ImState& state, const ShootingOptions& options);
 
 // Recounts patches, samples, meshes and memory of the state into stats.
-void update_mesh_stats(SolverState& state);
+void update_mesh_stats(ImState& state);
 // Energy balance (lm): emitted, absorbed (total and per layer), escaped, unshot.
-void update_energy_stats(SolverState& state);
+void update_energy_stats(ImState& state);
 
 }  // namespace imrad

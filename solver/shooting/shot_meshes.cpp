@@ -9,13 +9,13 @@
 
 namespace imrad {
 
-std::vector<ReceiverOutcome> build_meshes(SolverState& state, const EmitterSet& sources,
+std::vector<ReceiverOutcome> build_meshes(ImState& state, const EmitterSet& sources,
                                           double threshold,
                                           const std::vector<double>& absolute_floor_lux,
                                           const std::vector<char>& only, const Rebuild* rebuild,
                                           const ThroughObject* through) {
-  const auto& receivers = state.receivers();
-  const RefinementSettings shared_refinement = state.refinement(threshold);
+  const auto& receivers = state.prepared().receivers();
+  const RefinementSettings shared_refinement = state.prepared().refinement(threshold);
   std::vector<ReceiverOutcome> outcomes(receivers.size());
   tbb::parallel_for(std::size_t{0}, receivers.size(), [&](std::size_t i) {
     const ReceiverSurface& r = receivers[i];
@@ -24,9 +24,9 @@ std::vector<ReceiverOutcome> build_meshes(SolverState& state, const EmitterSet& 
     // What an object changes: its own visibility and culling, emitter nodes skipped where no
     // segment meets its boxes.
     EmitterIlluminance source(
-        sources, state.bands(), r.normal, r.pieces, r.surface_id,
-        through ? static_cast<const RayCaster&>(*through->rays) : state.rays(), state.visibility(),
-        state.gather(), out.cull, through ? through->occluders : state.occluders());
+        sources, state.prepared().bands(), r.normal, r.pieces, r.surface_id,
+        through ? static_cast<const RayCaster&>(*through->rays) : state.prepared().rays(), state.prepared().visibility(),
+        state.gather(), out.cull, through ? through->occluders : state.prepared().occluders());
     if (through) source.only_through(*through->rays);
     if (source.nothing_reaches()) return;
     RefinementSettings refinement = shared_refinement;
@@ -55,9 +55,9 @@ std::vector<ReceiverOutcome> build_meshes(SolverState& state, const EmitterSet& 
   return outcomes;
 }
 
-void update_residues_after_shot(SolverState& state, int l) {
-  const auto& receivers = state.receivers();
-  const auto& weights = state.photopic_weights();
+void update_residues_after_shot(ImState& state, int l) {
+  const auto& receivers = state.prepared().receivers();
+  const auto& weights = state.prepared().photopic_weights();
   tbb::parallel_for(std::size_t{0}, receivers.size(), [&](std::size_t i) {
     const ReceiverSurface& r = receivers[i];
     const int s = r.surface_id;
@@ -75,22 +75,22 @@ void update_residues_after_shot(SolverState& state, int l) {
   });
 }
 
-double outcomes_flux_lm(const SolverState& state, const std::vector<ReceiverOutcome>& outcomes) {
-  const std::vector<double> ones(static_cast<std::size_t>(state.bands()), 1.0);
+double outcomes_flux_lm(const ImState& state, const std::vector<ReceiverOutcome>& outcomes) {
+  const std::vector<double> ones(static_cast<std::size_t>(state.prepared().bands()), 1.0);
   double received = 0.0;
   for (const ReceiverOutcome& out : outcomes)
-    if (out.mesh) received += weighted_flux_lm(*out.mesh, ones, state.photopic_weights());
+    if (out.mesh) received += weighted_flux_lm(*out.mesh, ones, state.prepared().photopic_weights());
   return received;
 }
 
-double balance_factor(SolverState& state, const EmitterSet& sources, double sent_lm,
+double balance_factor(ImState& state, const EmitterSet& sources, double sent_lm,
                       double received_lm, const EnergyConservation& conservation) {
   Stats& stats = state.stats();
   std::vector<EscapeEstimate> escapes(sources.surfaces.size());
   tbb::parallel_for(std::size_t{0}, sources.surfaces.size(), [&](std::size_t k) {
     escapes[k] =
-        estimate_escape(*sources.surfaces[k], state.rays(), state.visibility().ray_epsilon_m,
-                        100.0 * state.scene_diameter_m(), conservation.rays_per_leaf);
+        estimate_escape(*sources.surfaces[k], state.prepared().rays(), state.prepared().visibility().ray_epsilon_m,
+                        100.0 * state.prepared().scene_diameter_m(), conservation.rays_per_leaf);
   });
   double escaped = 0.0, sent_abs = 0.0;
   for (const EscapeEstimate& e : escapes) {
@@ -113,29 +113,29 @@ double balance_factor(SolverState& state, const EmitterSet& sources, double sent
   return factor;
 }
 
-double conserve_energy(SolverState& state, const EmitterSet& sources, double sent_lm,
+double conserve_energy(ImState& state, const EmitterSet& sources, double sent_lm,
                        double received_lm, const EnergyConservation& conservation,
                        std::vector<ReceiverOutcome>& outcomes) {
   const double factor = balance_factor(state, sources, sent_lm, received_lm, conservation);
   if (factor != 1.0)
     for (ReceiverOutcome& out : outcomes)
       if (out.mesh)
-        out.mesh->scale(std::vector<double>(static_cast<std::size_t>(state.bands()), factor));
+        out.mesh->scale(std::vector<double>(static_cast<std::size_t>(state.prepared().bands()), factor));
   return factor;
 }
 
 bool direct_light(const EmitterSet& sources) {
-  bool direct = !sources.luminaires.empty() || sources.natural.part != NaturalLight::Part::none;
+  bool direct = !sources.luminaires.empty() || sources.natural.part != NaturalPart::none;
   for (const auto& t : sources.surfaces) direct = direct || t->luminous;
   return direct;
 }
 
-double received_flux_lm(const SolverState& state, int l) {
-  const std::vector<double> ones(static_cast<std::size_t>(state.bands()), 1.0);
+double received_flux_lm(const ImState& state, int l) {
+  const std::vector<double> ones(static_cast<std::size_t>(state.prepared().bands()), 1.0);
   double received = 0.0;
-  for (const ReceiverSurface& r : state.receivers())
+  for (const ReceiverSurface& r : state.prepared().receivers())
     if (const InteractionMesh* m = state.mesh(l, r.surface_id))
-      received += weighted_flux_lm(*m, ones, state.photopic_weights());
+      received += weighted_flux_lm(*m, ones, state.prepared().photopic_weights());
   return received;
 }
 

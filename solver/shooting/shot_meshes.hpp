@@ -10,7 +10,7 @@
 #include "solver/raycast/object_shadow_caster.hpp"
 #include "solver/shooting/emitter_sources.hpp"
 #include "solver/shooting/shooting.hpp"
-#include "solver/shooting/solver_state.hpp"
+#include "solver/shooting/im_state.hpp"
 
 namespace imrad {
 
@@ -40,7 +40,7 @@ struct ThroughObject {
 // scheduling. `only` (non-empty): the receivers to build for, the others get none.
 // `rebuild`: the old IM(layer,R) keeps the patches it accepts. `through`: only the light the
 // object changes, a ΔIM.
-std::vector<ReceiverOutcome> build_meshes(SolverState& state, const EmitterSet& sources,
+std::vector<ReceiverOutcome> build_meshes(ImState& state, const EmitterSet& sources,
                                           double threshold,
                                           const std::vector<double>& absolute_floor_lux = {},
                                           const std::vector<char>& only = {},
@@ -48,20 +48,20 @@ std::vector<ReceiverOutcome> build_meshes(SolverState& state, const EmitterSet& 
                                           const ThroughObject* through = nullptr);
 
 // After layer l shot: res(l,R) everywhere, res(·,R) for R in l (RM just copied).
-void update_residues_after_shot(SolverState& state, int l);
+void update_residues_after_shot(ImState& state, int l);
 
 // What the receivers got of a shot (photometric lm, signed).
-double outcomes_flux_lm(const SolverState& state, const std::vector<ReceiverOutcome>& outcomes);
+double outcomes_flux_lm(const ImState& state, const std::vector<ReceiverOutcome>& outcomes);
 
 // The factor that makes what the receivers got (`received_lm`) what the layer sent minus what
 // escaped (EnergyConservation); 1 when refused. A delta shot's quantities are signed: its sent
 // flux must not be a near-cancellation (a sun patch gone here, come there), where the ratio
 // means nothing.
-double balance_factor(SolverState& state, const EmitterSet& sources, double sent_lm,
+double balance_factor(ImState& state, const EmitterSet& sources, double sent_lm,
                       double received_lm, const EnergyConservation& conservation);
 
 // Rescales a reflected shot's meshes by balance_factor. Returns the factor applied.
-double conserve_energy(SolverState& state, const EmitterSet& sources, double sent_lm,
+double conserve_energy(ImState& state, const EmitterSet& sources, double sent_lm,
                        double received_lm, const EnergyConservation& conservation,
                        std::vector<ReceiverOutcome>& outcomes);
 
@@ -69,6 +69,6 @@ double conserve_energy(SolverState& state, const EmitterSet& sources, double sen
 bool direct_light(const EmitterSet& sources);
 
 // What the surfaces received of layer l (photometric lm): a natural light layer's flux.
-double received_flux_lm(const SolverState& state, int l);
+double received_flux_lm(const ImState& state, int l);
 
 }  // namespace imrad

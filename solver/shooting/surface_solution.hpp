@@ -1,6 +1,6 @@
 #pragma once
 // The light on the receivers when it is held by something other than the interaction meshes:
-// the hierarchical-radiosity baseline (solver/hr). Set on a SolverState, it makes the state's
+// the hierarchical-radiosity baseline (solver/hr). Set on an ImState, it makes the state's
 // emitter sets, probes, grids and result blocks come from that solution, so both methods share
 // one gather, one writer and one set of output files.
 #include <memory>
@@ -11,7 +11,8 @@
 
 namespace imrad {
 
-class SolverState;
+class PreparedScene;
+struct Stats;
 
 class SurfaceSolution {
  public:
@@ -21,8 +22,8 @@ class SurfaceSolution {
   // Layers that light at least one receiver, in layer order.
   virtual std::vector<int> emitting_layers() const = 0;
   // result.vtm and interaction_meshes.vtm for this method.
-  virtual MultiBlockResult result_blocks(const SolverState& state) const = 0;
-  virtual MultiBlockResult mesh_blocks(const SolverState& state) const = 0;
+  virtual MultiBlockResult result_blocks(const PreparedScene& scene, const Stats& stats) const = 0;
+  virtual MultiBlockResult mesh_blocks(const PreparedScene& scene, const Stats& stats) const = 0;
 };
 
 }  // namespace imrad

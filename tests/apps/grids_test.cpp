@@ -4,7 +4,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include "io/output/exr_writer.hpp"
+#include "io/vtk/exr_writer.hpp"
 #include "tests/apps/cli_runner.hpp"
 
 namespace imrad {

@@ -7,7 +7,7 @@
 
 #include "solver/dynamic/change_ops.hpp"
 #include "solver/photometry/intensity_distribution.hpp"
-#include "solver/results_builder.hpp"
+#include "solver/results/results_builder.hpp"
 #include "solver/shooting/residues.hpp"
 #include "tests/solver/test_scenes.hpp"
 #include "tests/solver_physics/probe_compare.hpp"
@@ -45,27 +45,25 @@ std::vector<ProbePoint> probes() {
 
 using testing::rms_relative;
 
-void expect_matches_scratch(const Scene& before, const Scene& after, const ChangeSpec& change,
+void expect_matches_scratch(const Scene& before, const Scene& after, const Change& change,
                             bool expect_no_recompute) {
-  SolverState state(before, before.solver);
+  ImState state(before, before.solver);
   solve(state, ShootingOptions{});
   const ChangeStats cs = apply_change(state, change, ShootingOptions{});
-  SolverState scratch(after, after.solver);
+  ImState scratch(after, after.solver);
   solve(scratch, ShootingOptions{});
   const double rms = rms_relative(probe(state, probes()), probe(scratch, probes()));
-  EXPECT_LT(rms, 0.01) << change.op;
+  EXPECT_LT(rms, 0.01) << op_name(change.op);
   if (expect_no_recompute) {
-    EXPECT_EQ(cs.meshes_recomputed, 0) << change.op;  // a scaling change recomputes no mesh
-    EXPECT_GT(cs.meshes_scaled, 0) << change.op;
+    EXPECT_EQ(cs.meshes_recomputed, 0) << op_name(change.op);  // a scaling change recomputes no mesh
+    EXPECT_GT(cs.meshes_scaled, 0) << op_name(change.op);
   }
 }
 
 // The box's walls from ρ 0.5 to 0.75: the change, and the scene it makes.
-ChangeSpec box_reflectance_change() {
-  ChangeSpec c;
-  c.op = "set_reflectance";
-  c.layer = "box";
-  c.values = {0.75};
+Change box_reflectance_change() {
+  Change c;
+  c = SetReflectance{"box", {0.75}};
   return c;
 }
 
@@ -83,10 +81,8 @@ TEST(DynamicChanges, ScaleFluxScalesAndMatchesScratch) {
   const Scene before = office();
   Scene after = office();
   after.luminaires[0].photometry = isotropic_photometry(300.0 * 0.4);
-  ChangeSpec c;
-  c.op = "scale_flux";
-  c.layer = "lamp";
-  c.values = {0.4};
+  Change c;
+  c = ScaleFlux{"lamp", "", 0.4};
   expect_matches_scratch(before, after, c, true);
 }
 
@@ -97,16 +93,15 @@ Scene coloured_office() {
   scene.spectrum.photopic_weights = {0.1, 0.6, 0.3};
   scene.materials[0].reflectance = {0.3, 0.5, 0.7};
   scene.materials[1].reflectance = {0.6, 0.4, 0.2};
-  if (getenv("GREY7")) { scene.materials[0].reflectance = {0.7,0.7,0.7}; scene.materials[1].reflectance = {0.2,0.2,0.2}; }
   for (Luminaire& l : scene.luminaires) l.spectrum = {1.0, 1.0, 1.0};
   return scene;
 }
 
 // Σ over receivers and layers of ∫ IM(E,R) dA, per band (lm per band).
-std::vector<double> received_per_band(const SolverState& state) {
-  std::vector<double> total(static_cast<std::size_t>(state.bands()), 0.0), flux(total.size());
+std::vector<double> received_per_band(const ImState& state) {
+  std::vector<double> total(static_cast<std::size_t>(state.prepared().bands()), 0.0), flux(total.size());
   for (std::size_t l = 0; l < state.layer_count(); ++l)
-    for (const ReceiverSurface& r : state.receivers())
+    for (const ReceiverSurface& r : state.prepared().receivers())
       if (const InteractionMesh* m = state.mesh(static_cast<int>(l), r.surface_id)) {
         m->integrate(flux);
         for (std::size_t b = 0; b < total.size(); ++b) total[b] += flux[b];
@@ -119,18 +114,16 @@ TEST(DynamicChanges, SetSpectrumScalesEachBandAndMatchesScratch) {
   Scene after = before;
   const std::vector<double> reddish{0.4, 0.8, 1.6};  // Σ w_b s_b = 1: the same lumens
   after.luminaires[0].spectrum = reddish;
-  ChangeSpec c;
-  c.op = "set_spectrum";
-  c.luminaire = "lamp";
-  c.values = reddish;
-  SolverState state(before, before.solver);
+  Change c;
+  c = SetSpectrum{"lamp", "", reddish};
+  ImState state(before, before.solver);
   solve(state, ShootingOptions{});
-  ASSERT_EQ(state.bands(), 3);
+  ASSERT_EQ(state.prepared().bands(), 3);
   const std::vector<double> was = received_per_band(state);
   const ChangeStats cs = apply_change(state, c, ShootingOptions{});
   EXPECT_EQ(cs.meshes_recomputed, 0);  // scaling only (paper §3.1)
   EXPECT_GT(cs.meshes_scaled, 0);
-  SolverState scratch(after, after.solver);
+  ImState scratch(after, after.solver);
   solve(scratch, ShootingOptions{});
   EXPECT_LT(rms_relative(probe(state, probes()), probe(scratch, probes())), 0.01);
   // Per band, what the surfaces received: 1% (both converged to 2e-3 of the source flux;
@@ -151,20 +144,18 @@ TEST(DynamicChanges, DeltaPropagationAtHighReflectanceDeliversTheWholeChange) {
   before.materials[1].reflectance = {0.2};
   Scene after = before;
   after.luminaires[0].photometry = isotropic_photometry(300.0 * 0.4);
-  ChangeSpec c;
-  c.op = "scale_flux";
-  c.layer = "lamp";
-  c.values = {0.4};
-  SolverState state(before, before.solver);
+  Change c;
+  c = ScaleFlux{"lamp", "", 0.4};
+  ImState state(before, before.solver);
   solve(state, ShootingOptions{});
   const ChangeStats cs = apply_change(state, c, ShootingOptions{});
   EXPECT_GT(cs.delta_shots, 5);
-  SolverState scratch(after, after.solver);
+  ImState scratch(after, after.solver);
   solve(scratch, ShootingOptions{});
   const int box = before.find_layer("box");
-  const auto box_light = [&](const SolverState& s) {
+  const auto box_light = [&](const ImState& s) {
     double lm = 0.0, f = 0.0;
-    for (const ReceiverSurface& r : s.receivers())
+    for (const ReceiverSurface& r : s.prepared().receivers())
       if (const InteractionMesh* m = s.mesh(box, r.surface_id)) {
         m->integrate(std::span<double>(&f, 1));
         lm += f;
@@ -178,10 +169,8 @@ TEST(DynamicChanges, SetPhotometryRecomputesAndMatchesScratch) {
   const Scene before = office();
   Scene after = office();
   after.luminaires[0].photometry = lambertian_photometry(400.0);
-  ChangeSpec c;
-  c.op = "set_photometry";
-  c.luminaire = "lamp";
-  c.photometry = lambertian_photometry(400.0);
+  Change c;
+  c = SetPhotometry{"lamp", "", lambertian_photometry(400.0)};
   expect_matches_scratch(before, after, c, false);
 }
 
@@ -190,10 +179,8 @@ TEST(DynamicChanges, AimRecomputesAndMatchesScratch) {
   before.luminaires[0].photometry = lambertian_photometry(400.0);
   Scene after = before;
   after.luminaires[0].aim = Vec3(0.5, 0.0, -1.0).normalized();
-  ChangeSpec c;
-  c.op = "aim";
-  c.luminaire = "lamp";
-  c.values = {after.luminaires[0].aim.x(), after.luminaires[0].aim.y(), after.luminaires[0].aim.z()};
+  Change c;
+  c = Aim{"lamp", Vec3(after.luminaires[0].aim.x(), after.luminaires[0].aim.y(), after.luminaires[0].aim.z())};
   expect_matches_scratch(before, after, c, false);
 }
 
@@ -202,21 +189,16 @@ TEST(DynamicChanges, RemoveDropsTheShadowAndMatchesScratch) {
   Scene after = office();
   // The same scene without the table (its layer kept, empty, so layer indices agree).
   after.surfaces.resize(6);
-  ChangeSpec c;
-  c.op = "remove";
-  c.layer = "table";
+  Change c;
+  c = RemoveLayer{"table"};
   expect_matches_scratch(before, after, c, false);
 }
 
 // The two table surfaces of office() (surfaces 6 and 7), as an "add" change carries them.
-ChangeSpec add_table_change() {
+Change add_table_change() {
   const Scene full = office();
-  ChangeSpec c;
-  c.op = "add";
-  c.layer = "table";
-  c.added_surfaces = {full.surfaces[6], full.surfaces[7]};
-  c.added_layer_table = full.layers;
-  c.added_material_table = full.materials;
+  Change c;
+  c = AddSurfaces{"table", {full.surfaces[6], full.surfaces[7]}, full.layers, full.materials};
   return c;
 }
 
@@ -236,9 +218,8 @@ TEST(DynamicChanges, RemoveReshootsALayerThatLitOnlyTheBackOfAOneSidedSurface) {
   testing::add_isotropic(before, Vec3(1.0, 1.5, 1.0), 300.0, "behind");
   Scene after = before;
   after.surfaces.resize(6);
-  ChangeSpec c;
-  c.op = "remove";
-  c.layer = "partition";
+  Change c;
+  c = RemoveLayer{"partition"};
   expect_matches_scratch(before, after, c, false);
 }
 
@@ -252,19 +233,20 @@ TEST(DynamicChanges, AddCastsItsShadowAndMatchesScratch) {
 TEST(DynamicChanges, AddInANewLayerWithANewMaterialMatchesScratch) {
   Scene before = office();
   before.surfaces.resize(6);  // the table layer stays empty; the new surfaces go elsewhere
-  ChangeSpec c = add_table_change();
+  Change c = add_table_change();
+  AddSurfaces& add = std::get<AddSurfaces>(c.op);
   // A white shelf against the north wall, in a layer and material the scene did not have.
   Material white{"white", {0.8}, 0.0, false, 1.0};
-  c.added_material_table.push_back(white);
-  c.added_layer_table.push_back(Layer{"shelf"});
-  for (InputSurface& s : c.added_surfaces) {
-    s.layer = static_cast<int>(c.added_layer_table.size() - 1);
-    s.material = static_cast<int>(c.added_material_table.size() - 1);
+  add.material_table.push_back(white);
+  add.layer_table.push_back(Layer{"shelf"});
+  for (InputSurface& s : add.surfaces) {
+    s.layer = static_cast<int>(add.layer_table.size() - 1);
+    s.material = static_cast<int>(add.material_table.size() - 1);
   }
   Scene after = before;
   after.layers.push_back(Layer{"shelf"});
   after.materials.push_back(white);
-  for (InputSurface s : c.added_surfaces) {
+  for (InputSurface s : add.surfaces) {
     s.id = static_cast<int>(after.surfaces.size());
     s.layer = static_cast<int>(after.layers.size() - 1);
     s.material = static_cast<int>(after.materials.size() - 1);
@@ -289,13 +271,10 @@ TEST(DynamicChanges, AddReshootsOnlyTheLayersThatReachIt) {
   after.layers.push_back(Layer{"shelf"});
   after.surfaces.push_back(testing::make_surface(static_cast<int>(after.surfaces.size()),
                                                  testing::rect_z(0.3, 0.3, 1.3, 1.0, 2.7, false), 2, 0));
-  ChangeSpec c;
-  c.op = "add";
-  c.added_surfaces = {after.surfaces.back()};
-  c.added_layer_table = after.layers;
-  c.added_material_table = after.materials;
+  Change c;
+  c = AddSurfaces{"", {after.surfaces.back()}, after.layers, after.materials};
 
-  SolverState state(before, before.solver);
+  ImState state(before, before.solver);
   solve(state, ShootingOptions{});
   const int down = before.find_layer("down"), box = before.find_layer("box");
   const int down_shots = state.layer(down).shots, box_shots = state.layer(box).shots;
@@ -304,7 +283,7 @@ TEST(DynamicChanges, AddReshootsOnlyTheLayersThatReachIt) {
   EXPECT_EQ(state.layer(down).shots, down_shots);  // shot at the shelf only, not re-shot
   EXPECT_EQ(state.mesh(down, static_cast<int>(after.surfaces.size() - 1)), nullptr);
   EXPECT_GT(state.layer(box).shots, box_shots);
-  SolverState scratch(after, after.solver);
+  ImState scratch(after, after.solver);
   solve(scratch, ShootingOptions{});
   EXPECT_LT(rms_relative(probe(state, probes()), probe(scratch, probes())), 0.01);
 }
@@ -333,13 +312,10 @@ TEST(DynamicChanges, AddSparesTheLayersWhoseLightCannotGetThere) {
   after.surfaces.push_back(testing::make_surface(static_cast<int>(after.surfaces.size()),
                                                  testing::rect_z(0.3, 0.3, 1.3, 1.0, 1.0, true),
                                                  static_cast<int>(after.layers.size() - 1), 0));
-  ChangeSpec c;
-  c.op = "add";
-  c.added_surfaces = {after.surfaces.back()};
-  c.added_layer_table = after.layers;
-  c.added_material_table = after.materials;
+  Change c;
+  c = AddSurfaces{"", {after.surfaces.back()}, after.layers, after.materials};
 
-  SolverState state(before, before.solver);
+  ImState state(before, before.solver);
   solve(state, ShootingOptions{});
   const int lamp_a = before.find_layer("lamp_a"), lamp_b = before.find_layer("lamp_b");
   const int lamp_a_shots = state.layer(lamp_a).shots, lamp_b_shots = state.layer(lamp_b).shots,
@@ -364,7 +340,7 @@ TEST(DynamicChanges, AddSparesTheLayersWhoseLightCannotGetThere) {
   EXPECT_EQ(state.mesh(lamp_b, static_cast<int>(after.surfaces.size() - 1)), nullptr);
   EXPECT_EQ(state.layer(box2).shots, box2_shots);       // nor in propagation: nothing changed there
   EXPECT_GT(cs.meshes_recomputed, 0);
-  SolverState scratch(after, after.solver);
+  ImState scratch(after, after.solver);
   solve(scratch, ShootingOptions{});
   EXPECT_LT(rms_relative(probe(state, probes()), probe(scratch, probes())), 0.01);
 }
@@ -373,10 +349,8 @@ TEST(DynamicChanges, MoveRotatesAndTranslatesAndMatchesScratch) {
   const Scene before = office();
   // rotate_deg z 90 about the origin, then translate (3.2, 0, 0.3): the table turns a quarter
   // and moves to x 1.2..2.2, y 1.5..2.5, 0.3 m higher.
-  ChangeSpec c;
-  c.op = "move";
-  c.layer = "table";
-  c.values = {3.2, 0.0, 0.3, 0.0, 0.0, 90.0};
+  Change c;
+  c = MoveLayer{"table", Vec3(3.2, 0.0, 0.3), Vec3(0.0, 0.0, 90.0)};
   Scene after = office();
   after.surfaces[6] = testing::make_surface(6, testing::rect_z(1.2, 1.5, 2.2, 2.5, 1.05, true), after.surfaces[6].layer, 1);
   after.surfaces[7] = testing::make_surface(7, testing::rect_z(1.2, 1.5, 2.2, 2.5, 1.049, false), after.surfaces[7].layer, 1);
@@ -389,19 +363,14 @@ TEST(DynamicChanges, ASequenceOfMixedChangesMatchesScratch) {
   after.materials[0].reflectance = {0.3};
   after.luminaires[1].photometry = isotropic_photometry(150.0 * 2.0);
   after.surfaces.resize(6);
-  SolverState state(before, before.solver);
+  ImState state(before, before.solver);
   solve(state, ShootingOptions{});
-  ChangeSpec a, b, r;
-  a.op = "set_reflectance";
-  a.layer = "box";
-  a.values = {0.3};
-  b.op = "scale_flux";
-  b.layer = "lamp2";
-  b.values = {2.0};
-  r.op = "remove";
-  r.layer = "table";
-  for (const ChangeSpec* c : {&a, &b, &r}) apply_change(state, *c, ShootingOptions{});
-  SolverState scratch(after, after.solver);
+  Change a, b, r;
+  a = SetReflectance{"box", {0.3}};
+  b = ScaleFlux{"lamp2", "", 2.0};
+  r = RemoveLayer{"table"};
+  for (const Change* c : {&a, &b, &r}) apply_change(state, *c, ShootingOptions{});
+  ImState scratch(after, after.solver);
   solve(scratch, ShootingOptions{});
   EXPECT_LT(rms_relative(probe(state, probes()), probe(scratch, probes())), 0.01);
 }
@@ -410,25 +379,21 @@ TEST(DynamicChanges, ADimmedLuminaireKeepsItsFluxWhenItsPhotometryChanges) {
   // scale_flux gives the luminaire a flux, which a later set_photometry keeps (as it keeps a
   // scene's `lumens`): the scratch scene is the new distribution at the dimmed flux.
   const Scene before = office();
-  SolverState state(before, before.solver);
+  ImState state(before, before.solver);
   solve(state, ShootingOptions{});
   const int lamp = before.find_layer("lamp");
   ASSERT_GE(lamp, 0);
-  const double flux = state.layer(lamp).luminaires.at(0).luminaire.distribution.total_flux_lm();
-  ChangeSpec dim, swap;
-  dim.op = "scale_flux";
-  dim.luminaire = "lamp";
-  dim.values = {0.5};
-  swap.op = "set_photometry";
-  swap.luminaire = "lamp";
-  swap.photometry = lambertian_photometry(400.0);
+  const double flux = state.sources(lamp).luminaires.at(0).luminaire.distribution.total_flux_lm();
+  Change dim, swap;
+  dim = ScaleFlux{"", "lamp", 0.5};
+  swap = SetPhotometry{"lamp", "", lambertian_photometry(400.0)};
   apply_change(state, dim, ShootingOptions{});
   apply_change(state, swap, ShootingOptions{});
-  EXPECT_NEAR(state.layer(lamp).luminaires.at(0).luminaire.distribution.total_flux_lm(), 0.5 * flux, 1e-9 * flux);
+  EXPECT_NEAR(state.sources(lamp).luminaires.at(0).luminaire.distribution.total_flux_lm(), 0.5 * flux, 1e-9 * flux);
   Scene after = office();
   after.luminaires[0].photometry = lambertian_photometry(400.0);
   after.luminaires[0].lumens = 0.5 * flux;
-  SolverState scratch(after, after.solver);
+  ImState scratch(after, after.solver);
   solve(scratch, ShootingOptions{});
   EXPECT_LT(rms_relative(probe(state, probes()), probe(scratch, probes())), 0.01);
 }
@@ -439,14 +404,14 @@ TEST(DynamicChanges, DeltaPropagationShootsOnlyTheChangeAndMatchesAWholeReshoot)
   // of the illuminance evaluations (a counter, not a time: evaluations are what a shot costs).
   const Scene before = office();
   const Scene after = office_with_brighter_box();
-  const ChangeSpec c = box_reflectance_change();
-  SolverState scratch(after, after.solver);
+  const Change c = box_reflectance_change();
+  ImState scratch(after, after.solver);
   solve(scratch, ShootingOptions{});
   const ProbeResult expected = probe(scratch, probes());
   std::uint64_t evaluations[2] = {0, 0};
   ProbeResult got[2];
   for (int delta = 0; delta < 2; ++delta) {
-    SolverState state(before, before.solver);
+    ImState state(before, before.solver);
     solve(state, ShootingOptions{});
     ShootingOptions options;
     options.delta_propagation = delta == 1;
@@ -472,40 +437,32 @@ TEST(DynamicChanges, EachCorrectionLeavesEveryResidueAsARecomputationGivesIt) {
   // would pick layers and stop on stale values. 1e-9: the same sums, only ρ applied before
   // or after (rounding).
   const Scene before = office();
-  SolverState state(before, before.solver);
+  ImState state(before, before.solver);
   solve(state, ShootingOptions{});
   ShootingOptions no_propagation;
   no_propagation.propagate_changes = false;
-  std::vector<ChangeSpec> changes(5);
+  std::vector<Change> changes(5);
   changes[0] = box_reflectance_change();
-  changes[1].op = "scale_flux";
-  changes[1].layer = "lamp";
-  changes[1].values = {0.4};
-  changes[2].op = "set_photometry";
-  changes[2].luminaire = "lamp2";
-  changes[2].photometry = lambertian_photometry(200.0);
-  changes[3].op = "set_reflectance";
-  changes[3].layer = "table";
-  changes[3].values = {0.2};
-  changes[4].op = "scale_flux";
-  changes[4].luminaire = "lamp2";
-  changes[4].values = {1.5};
-  for (const ChangeSpec& c : changes) {
+  changes[1] = ScaleFlux{"lamp", "", 0.4};
+  changes[2] = SetPhotometry{"lamp2", "", lambertian_photometry(200.0)};
+  changes[3] = SetReflectance{"table", {0.2}};
+  changes[4] = ScaleFlux{"", "lamp2", 1.5};
+  for (const Change& c : changes) {
     const ChangeStats cs = apply_change(state, c, no_propagation);
-    EXPECT_EQ(cs.iterations, 0) << c.op;
+    EXPECT_EQ(cs.iterations, 0) << op_name(c.op);
     std::vector<double> kept;
     for (std::size_t l = 0; l < state.layer_count(); ++l)
-      for (const ReceiverSurface& r : state.receivers()) kept.push_back(state.residue(static_cast<int>(l), r.surface_id));
+      for (const ReceiverSurface& r : state.prepared().receivers()) kept.push_back(state.residue(static_cast<int>(l), r.surface_id));
     refresh_all_residues(state);
     std::size_t k = 0;
     int nonzero = 0;
     for (std::size_t l = 0; l < state.layer_count(); ++l)
-      for (const ReceiverSurface& r : state.receivers()) {
+      for (const ReceiverSurface& r : state.prepared().receivers()) {
         const double expected = state.residue(static_cast<int>(l), r.surface_id);
         nonzero += expected > 0.0 ? 1 : 0;
-        EXPECT_NEAR(kept[k++], expected, 1e-9 * (1.0 + expected)) << c.op << " layer " << l << " surface " << r.surface_id;
+        EXPECT_NEAR(kept[k++], expected, 1e-9 * (1.0 + expected)) << op_name(c.op) << " layer " << l << " surface " << r.surface_id;
       }
-    EXPECT_GT(nonzero, 0) << c.op;
+    EXPECT_GT(nonzero, 0) << op_name(c.op);
   }
 }
 

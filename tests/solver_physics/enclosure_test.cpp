@@ -15,9 +15,9 @@
 namespace imrad {
 namespace {
 
-double area_mean_lux(const SolverState& state) {
+double area_mean_lux(const ImState& state) {
   double flux = 0.0, area = 0.0;
-  for (const ReceiverSurface& r : state.receivers()) {
+  for (const ReceiverSurface& r : state.prepared().receivers()) {
     area += r.area_m2;
     for (std::size_t l = 0; l < state.layer_count(); ++l)
       if (const InteractionMesh* m = state.mesh(static_cast<int>(l), r.surface_id))
@@ -53,7 +53,7 @@ class Enclosure : public ::testing::TestWithParam<Case> {};
 TEST_P(Enclosure, AreaMeanIlluminanceIsFluxOverAbsorption) {
   const Case c = GetParam();
   const Scene scene = box_scene(c.rho, c.layer_per_face);
-  SolverState state(scene, scene.solver);
+  ImState state(scene, scene.solver);
   std::vector<double> ratios;
   ShootingOptions options;
   options.progress = [&](const ProgressEvent& e) { ratios.push_back(e.residue_ratio); };
@@ -79,14 +79,14 @@ INSTANTIATE_TEST_SUITE_P(Rho, Enclosure,
 TEST(EnclosureBands, EachBandFollowsItsOwnReflectance) {
   const std::vector<double> rho = {0.2, 0.5, 0.8};
   const Scene scene = box_scene(0.0, false, rho);
-  SolverState state(scene, scene.solver);
-  ASSERT_EQ(state.bands(), 3);
+  ImState state(scene, scene.solver);
+  ASSERT_EQ(state.prepared().bands(), 3);
   ShootingOptions options;
   solve(state, options);
   const double phi = 4 * std::numbers::pi * 100.0;
   const double area = 2 * (3.0 * 2.0 + 3.0 * 2.5 + 2.0 * 2.5);
   std::vector<double> flux(3, 0.0);
-  for (const ReceiverSurface& r : state.receivers())
+  for (const ReceiverSurface& r : state.prepared().receivers())
     for (std::size_t l = 0; l < state.layer_count(); ++l)
       if (const InteractionMesh* m = state.mesh(static_cast<int>(l), r.surface_id)) {
         std::vector<double> f(3);
@@ -105,7 +105,7 @@ TEST(Shooting, ResultDoesNotDependOnThreadCountOrStartingThreshold) {
   const Scene scene = box_scene(0.6, true);
   auto run = [&](int threads, double coarsest) {
     tbb::global_control limit(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(threads));
-    SolverState state(scene, scene.solver);
+    ImState state(scene, scene.solver);
     ShootingOptions options;
     options.coarsest_threshold = coarsest;
     solve(state, options);

@@ -11,8 +11,9 @@
 #include "solver/analysis/surface_points.hpp"
 #include "solver/hr/hr_solution.hpp"
 #include "solver/hr/hr_solver.hpp"
+#include "solver/shooting/im_state.hpp"
 #include "solver/kernels/polygon_form_factor.hpp"
-#include "solver/results_builder.hpp"
+#include "solver/results/results_builder.hpp"
 #include "tests/solver/test_scenes.hpp"
 
 namespace imrad {
@@ -56,8 +57,8 @@ struct CornerErrors {
 // not reflect (ρ = 0), so that is the whole irradiance.
 CornerErrors solve_corner(double epsilon) {
   const Scene scene = corner_scene(epsilon);
-  SolverState state(scene, scene.solver);
-  solve_hr(state, hr_settings_from(scene.solver), {});
+  ImState state(scene, scene.solver);
+  state.set_surface_solution(solve_hr(state.prepared(), hr_settings_from(scene.solver), {}, state.stats()));
   std::vector<SurfacePoint> points;
   constexpr int kLattice = 20;
   for (int i = 0; i < kLattice; ++i)

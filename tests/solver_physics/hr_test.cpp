@@ -10,19 +10,20 @@
 
 #include "solver/hr/hr_solution.hpp"
 #include "solver/hr/hr_solver.hpp"
+#include "solver/shooting/im_state.hpp"
 #include "tests/solver/test_scenes.hpp"
 
 namespace imrad {
 namespace {
 
-const HrSolveResult& hr_data(const SolverState& state) {
+const HrSolveResult& hr_data(const ImState& state) {
   const auto* solution = dynamic_cast<const HrSolution*>(state.surface_solution());
   EXPECT_NE(solution, nullptr);
   return solution->data();
 }
 
 // Σ_leaves A E over the receivers of `surfaces` (all when empty), lm, first band.
-double leaf_flux_lm(const SolverState& state, const std::vector<int>& surfaces = {}) {
+double leaf_flux_lm(const ImState& state, const std::vector<int>& surfaces = {}) {
   const HrHierarchy& h = hr_data(state).hierarchy;
   double flux = 0.0;
   for (std::size_t n = 0; n < h.size(); ++n) {
@@ -52,10 +53,10 @@ class HrEnclosure : public ::testing::TestWithParam<double> {};
 TEST_P(HrEnclosure, AreaMeanIlluminanceIsFluxOverAbsorption) {
   const double rho = GetParam();
   const Scene scene = box_scene(rho);
-  SolverState state(scene, scene.solver);
+  ImState state(scene, scene.solver);
   HrSettings settings = hr_settings_from(scene.solver);
   settings.convergence = 1e-3;
-  solve_hr(state, settings, {});
+  state.set_surface_solution(solve_hr(state.prepared(), settings, {}, state.stats()));
   const double phi = 4 * std::numbers::pi * 100.0;
   const double area = 2 * (3.0 * 2.0 + 3.0 * 2.5 + 2.0 * 2.5);
   const double expected = phi / (area * (1 - rho));
@@ -86,8 +87,8 @@ TEST(HrFacingPlates, MeanIlluminanceIsExitanceTimesFormFactor) {
   scene.surfaces.push_back(testing::make_surface(1, testing::rect_z(0, 0, 1, 1, 0.0, true), 1, 1));
   scene.solver.min_sample_distance = 0.02;
   scene.solver.relative_error = 0.002;
-  SolverState state(scene, scene.solver);
-  solve_hr(state, hr_settings_from(scene.solver), {});
+  ImState state(scene, scene.solver);
+  state.set_surface_solution(solve_hr(state.prepared(), hr_settings_from(scene.solver), {}, state.stats()));
   const double expected = 1000.0 * testing::parallel_plates(1, 1, 1);  // F = 0.19982
   // Point-to-polygon form factors at the leaves' quadrature points are exact; their area mean
   // converges as the leaves shrink (midpoint rule, O(h²)): measured +0.013% at ε = 0.2%,
@@ -110,8 +111,8 @@ TEST(HrRefinement, SmallerThresholdMakesMoreLinksAndSmallerError) {
   std::vector<double> errors;
   for (const double epsilon : {0.2, 0.01}) {
     scene.solver.relative_error = epsilon;
-    SolverState state(scene, scene.solver);
-    solve_hr(state, hr_settings_from(scene.solver), {});
+    ImState state(scene, scene.solver);
+    state.set_surface_solution(solve_hr(state.prepared(), hr_settings_from(scene.solver), {}, state.stats()));
     links.push_back(state.stats().links);
     errors.push_back(std::abs(leaf_flux_lm(state) / area - expected) / expected);
   }

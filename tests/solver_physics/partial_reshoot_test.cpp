@@ -35,13 +35,13 @@ Scene room_with_table() {
 }
 
 // Photometric flux of IM(l,R) for every layer and receiver, layer-major.
-std::vector<double> mesh_fluxes(const SolverState& state) {
+std::vector<double> mesh_fluxes(const ImState& state) {
   std::vector<double> out;
-  const std::vector<double> ones(static_cast<std::size_t>(state.bands()), 1.0);
+  const std::vector<double> ones(static_cast<std::size_t>(state.prepared().bands()), 1.0);
   for (std::size_t l = 0; l < state.layer_count(); ++l)
-    for (const ReceiverSurface& r : state.receivers()) {
+    for (const ReceiverSurface& r : state.prepared().receivers()) {
       const InteractionMesh* m = state.mesh(static_cast<int>(l), r.surface_id);
-      out.push_back(m ? weighted_flux_lm(*m, ones, state.photopic_weights()) : 0.0);
+      out.push_back(m ? weighted_flux_lm(*m, ones, state.prepared().photopic_weights()) : 0.0);
     }
   return out;
 }
@@ -56,19 +56,18 @@ void expect_same_fluxes(const std::vector<double>& a, const std::vector<double>&
 // apply_change of "remove table", the correction only (no propagation); `differential`:
 // layers of luminaires and surfaces gather only the light the table cut (reshoot_difference),
 // else they recompute the patches in a shaft (reshoot_receivers).
-void correct_removal_of_the_table(SolverState& state, bool differential = true) {
+void correct_removal_of_the_table(ImState& state, bool differential = true) {
   ShootingOptions correct_only;
   correct_only.propagate_changes = false;
   correct_only.differential_reshoots = differential;
-  ChangeSpec remove;
-  remove.op = "remove";
-  remove.layer = "table";
+  Change remove;
+  remove = RemoveLayer{"table"};
   apply_change(state, remove, correct_only);
 }
 
 TEST(PartialReshoot, RecomputedReceiversRepeatTheLayersLatestShot) {
   const Scene scene = room_with_table();
-  SolverState state(scene, scene.solver);
+  ImState state(scene, scene.solver);
   solve(state, ShootingOptions{});
   const int box = scene.find_layer("box");
   // The walls' meshes were rescaled (by ~1.2% here): without their scale the recomputed
@@ -78,7 +77,7 @@ TEST(PartialReshoot, RecomputedReceiversRepeatTheLayersLatestShot) {
   const std::vector<double> before = mesh_fluxes(state);
   // Half the receivers recomputed whole, half kept (all recomputed, the balance after the
   // rebuild would restore a missing scale).
-  std::vector<char> half(state.receivers().size(), 0);
+  std::vector<char> half(state.prepared().receivers().size(), 0);
   for (std::size_t i = 0; i < half.size(); i += 2) half[i] = 1;
   reshoot_receivers(state, box, half, [](std::size_t, const Polygon&) { return false; });
   // The same sample points, emission and scale: equal to rounding (vertex values are floats,
@@ -90,14 +89,14 @@ TEST(PartialReshoot, RecomputedReceiversRepeatTheLayersLatestShot) {
 TEST(PartialReshoot, ShaftsFlagEveryPatchTheRemovedTableChanges) {
   const Scene scene = room_with_table();
   // By the shafts: the box re-shoots in part.
-  SolverState by_shafts(scene, scene.solver);
+  ImState by_shafts(scene, scene.solver);
   solve(by_shafts, ShootingOptions{});
   const std::uint64_t evaluations_before = by_shafts.stats().illuminance_evaluations;
   correct_removal_of_the_table(by_shafts, false);
   const std::uint64_t shaft_evaluations =
       by_shafts.stats().illuminance_evaluations - evaluations_before;
   // Every patch of every layer that lit the table recomputed, from the same latest shots.
-  SolverState everywhere(scene, scene.solver);
+  ImState everywhere(scene, scene.solver);
   solve(everywhere, ShootingOptions{});
   const int table = scene.find_layer("table");
   std::vector<int> lit;
@@ -107,7 +106,7 @@ TEST(PartialReshoot, ShaftsFlagEveryPatchTheRemovedTableChanges) {
   ASSERT_EQ(lit.size(), 2u);  // the lamp and the box
   everywhere.remove_layer(table);
   const std::uint64_t evaluations_removed = everywhere.stats().illuminance_evaluations;
-  const std::vector<char> every(everywhere.receivers().size(), 1);
+  const std::vector<char> every(everywhere.prepared().receivers().size(), 1);
   for (int l : lit)
     reshoot_receivers(everywhere, l, every, [](std::size_t, const Polygon&) { return false; });
   const std::uint64_t all_evaluations =
@@ -122,16 +121,16 @@ TEST(PartialReshoot, AfterRemoveTheWallsMatchAWholeShotOfTheirLatestEmission) {
   const Scene scene = room_with_table();
   const int box = scene.find_layer("box");
   const int table = scene.find_layer("table");
-  SolverState in_part(scene, scene.solver);
+  ImState in_part(scene, scene.solver);
   solve(in_part, ShootingOptions{});
   ASSERT_EQ(in_part.layer(box).last_threshold, scene.solver.relative_error);  // kept patches: final
   correct_removal_of_the_table(in_part);
   // The same state, the table removed, the walls' incoming light set back to RM (what they
   // had at their latest shot, the table's share included), then one whole shot of the walls.
-  SolverState whole(scene, scene.solver);
+  ImState whole(scene, scene.solver);
   solve(whole, ShootingOptions{});
   whole.remove_layer(table);
-  for (int s : whole.layer(box).surfaces)
+  for (int s : whole.sources(box).surfaces)
     for (std::size_t e = 0; e < whole.layer_count(); ++e) {
       const InteractionMesh* rm = whole.residual_mesh(static_cast<int>(e), s);
       whole.set_mesh(static_cast<int>(e), s, rm ? std::make_unique<InteractionMesh>(*rm) : nullptr);
@@ -144,12 +143,12 @@ TEST(PartialReshoot, AfterRemoveTheWallsMatchAWholeShotOfTheirLatestEmission) {
   // would restore a missing scale: RecomputedReceiversRepeatTheLayersLatestShot covers it.)
   const std::vector<double> ones{1.0};
   double total_in_part = 0.0, total_whole = 0.0;
-  for (const ReceiverSurface& r : whole.receivers()) {
+  for (const ReceiverSurface& r : whole.prepared().receivers()) {
     if (!r.active()) continue;
     const double a =
-        weighted_flux_lm(*in_part.mesh(box, r.surface_id), ones, in_part.photopic_weights());
+        weighted_flux_lm(*in_part.mesh(box, r.surface_id), ones, in_part.prepared().photopic_weights());
     const double b =
-        weighted_flux_lm(*whole.mesh(box, r.surface_id), ones, whole.photopic_weights());
+        weighted_flux_lm(*whole.mesh(box, r.surface_id), ones, whole.prepared().photopic_weights());
     EXPECT_NEAR(a, b, 2e-3 * b) << "receiver " << r.surface_id;
     total_in_part += a;
     total_whole += b;
@@ -160,12 +159,12 @@ TEST(PartialReshoot, AfterRemoveTheWallsMatchAWholeShotOfTheirLatestEmission) {
 // Every IM(l,·) of the layers that lit the table recomputed whole from their latest shots,
 // after `edit` changed the geometry (as a whole re-shoot of the paper would, but without
 // re-meshing noise from a new emission).
-SolverState recomputed_everywhere(const Scene& scene, const std::vector<int>& layers,
-                                  const std::function<void(SolverState&)>& edit) {
-  SolverState state(scene, scene.solver);
+ImState recomputed_everywhere(const Scene& scene, const std::vector<int>& layers,
+                                  const std::function<void(ImState&)>& edit) {
+  ImState state(scene, scene.solver);
   solve(state, ShootingOptions{});
   edit(state);
-  const std::vector<char> every(state.receivers().size(), 1);
+  const std::vector<char> every(state.prepared().receivers().size(), 1);
   for (int l : layers) reshoot_receivers(state, l, every, [](std::size_t, const Polygon&) { return false; });
   return state;
 }
@@ -176,10 +175,10 @@ SolverState recomputed_everywhere(const Scene& scene, const std::vector<int>& la
 // 0.062% per receiver and 0.004% over a layer, remove and add); 0.2% per receiver, 0.02% over
 // each layer. A gather that missed light through the object (the table's shadow left in) is
 // off by 10–40% on the floor under it.
-void expect_like_recomputed(const SolverState& by_difference, const SolverState& everywhere) {
+void expect_like_recomputed(const ImState& by_difference, const ImState& everywhere) {
   const std::vector<double> a = mesh_fluxes(by_difference), b = mesh_fluxes(everywhere);
   ASSERT_EQ(a.size(), b.size());
-  const std::size_t receivers = everywhere.receivers().size();
+  const std::size_t receivers = everywhere.prepared().receivers().size();
   for (std::size_t l = 0; l < everywhere.layer_count(); ++l) {
     double total_a = 0.0, total_b = 0.0;
     for (std::size_t r = 0; r < receivers; ++r) {
@@ -195,18 +194,18 @@ void expect_like_recomputed(const SolverState& by_difference, const SolverState&
 TEST(PartialReshoot, TheLightTheRemovedTableCutMatchesRecomputingEveryPatch) {
   const Scene scene = room_with_table();
   const int table = scene.find_layer("table");
-  SolverState by_difference(scene, scene.solver);
+  ImState by_difference(scene, scene.solver);
   solve(by_difference, ShootingOptions{});
   const std::uint64_t rays_before = by_difference.stats().rays_cast;
   correct_removal_of_the_table(by_difference);
   const std::uint64_t difference_rays = by_difference.stats().rays_cast - rays_before;
-  SolverState by_shafts(scene, scene.solver);
+  ImState by_shafts(scene, scene.solver);
   solve(by_shafts, ShootingOptions{});
   const std::uint64_t shaft_rays_before = by_shafts.stats().rays_cast;
   correct_removal_of_the_table(by_shafts, false);
   const std::uint64_t shaft_rays = by_shafts.stats().rays_cast - shaft_rays_before;
-  const SolverState everywhere = recomputed_everywhere(
-      scene, {scene.find_layer("lamp"), scene.find_layer("box")}, [&](SolverState& s) { s.remove_layer(table); });
+  const ImState everywhere = recomputed_everywhere(
+      scene, {scene.find_layer("lamp"), scene.find_layer("box")}, [&](ImState& s) { s.remove_layer(table); });
   expect_like_recomputed(by_difference, everywhere);
   // Emitter nodes whose segments to a point cannot meet the table's boxes are skipped before
   // any ray (and of the rays asked for, the caster casts only those meeting the boxes).
@@ -224,22 +223,19 @@ TEST(PartialReshoot, TheLightTheRemovedTableCutFromALuminousPanelMatchesRecomput
                                                  static_cast<int>(scene.layers.size() - 1),
                                                  static_cast<int>(scene.materials.size() - 1)));
   const int table = scene.find_layer("table");
-  SolverState by_difference(scene, scene.solver);
+  ImState by_difference(scene, scene.solver);
   solve(by_difference, ShootingOptions{});
   correct_removal_of_the_table(by_difference);
-  const SolverState everywhere = recomputed_everywhere(
-      scene, {scene.find_layer("panel"), scene.find_layer("box")}, [&](SolverState& s) { s.remove_layer(table); });
+  const ImState everywhere = recomputed_everywhere(
+      scene, {scene.find_layer("panel"), scene.find_layer("box")}, [&](ImState& s) { s.remove_layer(table); });
   expect_like_recomputed(by_difference, everywhere);
 }
 
 TEST(PartialReshoot, TheLightAMovedTableCutsMatchesRecomputingEveryPatch) {
   const Scene scene = room_with_table();
   const int table = scene.find_layer("table");
-  ChangeSpec move;
-  move.op = "move";
-  move.layer = "table";
-  move.values = {0.8, 0.4, 0.0, 0.0, 0.0, 30.0};  // translate, then rotate_deg X Y Z
-  SolverState by_difference(scene, scene.solver);
+  const Change move = MoveLayer{"table", Vec3(0.8, 0.4, 0.0), Vec3(0.0, 0.0, 30.0)};
+  ImState by_difference(scene, scene.solver);
   solve(by_difference, ShootingOptions{});
   ShootingOptions correct_only;
   correct_only.propagate_changes = false;
@@ -254,8 +250,8 @@ TEST(PartialReshoot, TheLightAMovedTableCutsMatchesRecomputingEveryPatch) {
       for (Vec3& v : piece) v = rotation * v + translation;
     s.normal = (rotation * s.normal).normalized();
   }
-  const SolverState everywhere =
-      recomputed_everywhere(scene, {scene.find_layer("lamp"), scene.find_layer("box")}, [&](SolverState& s) {
+  const ImState everywhere =
+      recomputed_everywhere(scene, {scene.find_layer("lamp"), scene.find_layer("box")}, [&](ImState& s) {
         s.remove_layer(table);
         s.add_surfaces(moved, scene.layers, scene.materials);
       });
@@ -266,20 +262,17 @@ TEST(PartialReshoot, TheLightAnAddedTableCutsMatchesRecomputingEveryPatch) {
   const Scene with_table = room_with_table();
   Scene before = with_table;
   before.surfaces.resize(6);  // no table yet (its layer exists, empty)
-  ChangeSpec add;
-  add.op = "add";
-  add.added_surfaces = {with_table.surfaces[6], with_table.surfaces[7]};
-  add.added_layer_table = with_table.layers;
-  add.added_material_table = with_table.materials;
-  SolverState by_difference(before, before.solver);
+  const AddSurfaces add{"", {with_table.surfaces[6], with_table.surfaces[7]}, with_table.layers,
+                        with_table.materials};
+  ImState by_difference(before, before.solver);
   solve(by_difference, ShootingOptions{});
   ShootingOptions correct_only;
   correct_only.propagate_changes = false;
   apply_change(by_difference, add, correct_only);
   // The table's own meshes are built whole both ways; the room's lose the light it cuts.
-  const SolverState everywhere = recomputed_everywhere(
+  const ImState everywhere = recomputed_everywhere(
       before, {before.find_layer("lamp"), before.find_layer("box")},
-      [&](SolverState& s) { s.add_surfaces(add.added_surfaces, add.added_layer_table, add.added_material_table); });
+      [&](ImState& s) { s.add_surfaces(add.surfaces, add.layer_table, add.material_table); });
   expect_like_recomputed(by_difference, everywhere);
 }
 

@@ -2,7 +2,7 @@
 // Comparing two solutions at probe points, for the tests of changes against scratch solves.
 #include <cmath>
 
-#include "solver/results_builder.hpp"
+#include "solver/results/results_builder.hpp"
 
 namespace imrad::testing {
 

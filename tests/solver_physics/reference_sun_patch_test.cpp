@@ -1,5 +1,5 @@
 // The path-traced reference's next events towards the sun's patches (solver/reference/
-// sun_patch_sampler, docs/reference.md) against a closed form: the sun through a roof window
+// sun_patch_sampler, docs/maintainer/reference.md) against a closed form: the sun through a roof window
 // lights a rectangle on the floor uniformly; every other surface is black and the sky and the
 // ground are dark, so a probe out of the sun receives only the rectangle's reflection,
 // E = ρ E_dn (n·s) τ · F(probe → rectangle), F by Lambert's polygon formula. Equal paths with
@@ -72,7 +72,7 @@ const std::vector<ProbePoint> kProbes = {{Vec3(1.0, 2.73, 2.6), Vec3(0, 0, -1)},
                                          {Vec3(3.0, 2.73, 0.5), Vec3(-1, 0, 0)},
                                          {Vec3(1.0, 5.0, 1.0), Vec3(0, -0.6, -0.8)}};
 
-ReferenceResult trace(const SolverState& state, bool sun_patches) {
+ReferenceResult trace(const PreparedScene& state, bool sun_patches) {
   ReferenceSettings settings;
   settings.samples = 262144;  // 0.2% standard errors, about 1 s per test
   settings.target_relative_error = 0.0;  // equal paths for both estimators
@@ -83,7 +83,7 @@ ReferenceResult trace(const SolverState& state, bool sun_patches) {
 
 // ρ E_dn (n·s) τ F: the rectangle is a Lambertian emitter of radiance L = ρ E / π, and E at a
 // probe is π L F.
-double expected_lux(const SolverState& state, const ProbePoint& p, const SunlitScene& setup,
+double expected_lux(const PreparedScene& state, const ProbePoint& p, const SunlitScene& setup,
                     double photometric_reflectance) {
   const double cos_sun = state.sky()->sun_direction().z();
   return photometric_reflectance * kDirectNormalLux * cos_sun * setup.transmittance *
@@ -101,7 +101,7 @@ int column_of(const ReferenceResult& r, const std::string& name) {
 void expect_closed_form(const SunlitScene& setup, double photometric_reflectance,
                         double error_gain = 2.0, double relative_error = 0.005) {
   const Scene scene = sunlit_rectangle_scene(setup);
-  const SolverState state(scene, scene.solver);
+  const PreparedScene state(scene, scene.solver);
   ASSERT_NE(state.sky(), nullptr);
   ASSERT_TRUE(state.sky()->has_sun());
   const ReferenceResult with = trace(state, true);

@@ -19,7 +19,7 @@ Material paint(const std::string& name, double rho, double exitance_lm_m2 = 0.0)
 
 ReferenceResult trace(const Scene& scene, const std::vector<ProbePoint>& points, int samples,
                       std::uint64_t seed = 7) {
-  const SolverState state(scene, scene.solver);
+  const PreparedScene state(scene, scene.solver);
   ReferenceSettings settings;
   settings.samples = samples;
   settings.seed = seed;

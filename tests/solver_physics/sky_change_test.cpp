@@ -7,7 +7,7 @@
 #include <cmath>
 
 #include "solver/dynamic/change_ops.hpp"
-#include "solver/results_builder.hpp"
+#include "solver/results/results_builder.hpp"
 #include "tests/solver/test_scenes.hpp"
 #include "tests/solver_physics/probe_compare.hpp"
 
@@ -70,36 +70,30 @@ std::vector<ProbePoint> probes() {
 
 using testing::rms_relative;
 
-ChangeSpec sun_change(double altitude_deg, double azimuth_deg) {
-  ChangeSpec c;
-  c.op = "set_sun";
-  c.sun = *daylit_room().sky->sun;
-  c.sun->altitude_deg = altitude_deg;
-  c.sun->azimuth_deg = azimuth_deg;
-  return c;
+Change sun_change(double altitude_deg, double azimuth_deg) {
+  SunSpec sun = *daylit_room().sky->sun;
+  sun.altitude_deg = altitude_deg;
+  sun.azimuth_deg = azimuth_deg;
+  return SetSun{sun};
 }
 
 // The table raised and slid towards the window: it shadows other points' view of the sky.
-ChangeSpec table_move() {
-  ChangeSpec c;
-  c.op = "move";
-  c.layer = "table";
-  c.values = {0.0, -0.6, 0.3, 0.0, 0.0, 0.0};
-  return c;
+Change table_move() {
+  return MoveLayer{"table", Vec3(0.0, -0.6, 0.3), Vec3(0.0, 0.0, 0.0)};
 }
 
-int sky_layer(const SolverState& state) {
+int sky_layer(const ImState& state) {
   for (std::size_t l = 0; l < state.layer_count(); ++l)
-    if (state.layer(static_cast<int>(l)).natural == NaturalLight::Part::sky)
+    if (state.sources(static_cast<int>(l)).natural == NaturalPart::sky)
       return static_cast<int>(l);
   return -1;
 }
 
 // The largest difference between two states' IM(sky,R), relative to the largest value.
-double sky_mesh_difference(const SolverState& a, const SolverState& b) {
+double sky_mesh_difference(const ImState& a, const ImState& b) {
   const int l = sky_layer(a);
   double worst = 0.0, largest = 0.0;
-  for (const ReceiverSurface& r : a.receivers()) {
+  for (const ReceiverSurface& r : a.prepared().receivers()) {
     const InteractionMesh* x = a.mesh(l, r.surface_id);
     const InteractionMesh* y = b.mesh(l, r.surface_id);
     if ((x == nullptr) != (y == nullptr)) return 1.0;
@@ -114,16 +108,16 @@ double sky_mesh_difference(const SolverState& a, const SolverState& b) {
   return largest > 0.0 ? worst / largest : 0.0;
 }
 
-void expect_matches_scratch(const ChangeSpec& change, Scene after) {
-  SolverState state(daylit_room(), daylit_room().solver);
+void expect_matches_scratch(const Change& change, Scene after) {
+  ImState state(daylit_room(), daylit_room().solver);
   solve(state, ShootingOptions{});
   apply_change(state, change, ShootingOptions{});
   after.solver = daylit_room().solver;
-  SolverState scratch(after, after.solver);
+  ImState scratch(after, after.solver);
   solve(scratch, ShootingOptions{});
   const double rms = rms_relative(probe(state, probes()), probe(scratch, probes()));
-  std::cout << "[ measured ] " << change.op << ": RMS " << 100.0 * rms << "% from scratch\n";
-  EXPECT_LT(rms, 0.01) << change.op;
+  std::cout << "[ measured ] " << op_name(change.op) << ": RMS " << 100.0 * rms << "% from scratch\n";
+  EXPECT_LT(rms, 0.01) << op_name(change.op);
 }
 
 TEST(SkyChanges, SetSunMatchesScratch) {
@@ -138,16 +132,13 @@ TEST(SkyChanges, SetSkyMatchesScratch) {
   after.sky->type = 3;
   after.sky->diffuse_horizontal_lux = 7000.0;
   after.sky->sun.reset();
-  ChangeSpec c;
-  c.op = "set_sky";
-  c.sky = *after.sky;
-  expect_matches_scratch(c, after);
+  expect_matches_scratch(SetSky{*after.sky}, after);
 }
 
 // Two states, solved alike, one keeping sky views and one not, changed alike.
 struct Pair {
-  SolverState kept{daylit_room(), daylit_room().solver};
-  SolverState none{daylit_room(), daylit_room().solver};
+  ImState kept{daylit_room(), daylit_room().solver};
+  ImState none{daylit_room(), daylit_room().solver};
   Pair() {
     none.set_keep_sky_views(false);
     solve(kept, ShootingOptions{});
@@ -186,10 +177,10 @@ TEST(SkyChanges, AGeometryChangeRetracesTheSkyViewsItCanAlter) {
   std::vector<Seen> before;
   for (int s : views.surfaces())
     for (const auto& [key, pieces] : *views.views(s)) before.push_back({s, key, pieces});
-  for (SolverState* s : {&p.kept, &p.none}) apply_change(*s, table_move(), ShootingOptions{});
+  for (ImState* s : {&p.kept, &p.none}) apply_change(*s, table_move(), ShootingOptions{});
   std::size_t kept = 0, of_live_surfaces = 0, retraced = 0;
   for (const Seen& b : before) {
-    of_live_surfaces += p.kept.receivers()[static_cast<std::size_t>(b.surface)].removed ? 0 : 1;
+    of_live_surfaces += p.kept.prepared().receivers()[static_cast<std::size_t>(b.surface)].removed ? 0 : 1;
     const auto* v = views.views(b.surface);
     const auto it = v != nullptr ? v->find(b.key) : SkyViewCache::Views::const_iterator{};
     if (v == nullptr || it == v->end()) continue;
@@ -209,7 +200,7 @@ TEST(SkyChanges, AGeometryChangeRetracesTheSkyViewsItCanAlter) {
   EXPECT_LT(retraced, kept / 2);
   ShootingOptions correct_only;
   correct_only.propagate_changes = false;
-  for (SolverState* s : {&p.kept, &p.none}) apply_change(*s, sun_change(12.0, 150.0), correct_only);
+  for (ImState* s : {&p.kept, &p.none}) apply_change(*s, sun_change(12.0, 150.0), correct_only);
   // A view the move altered, kept without its rays cast again, would differ here from a fresh
   // evaluation.
   EXPECT_LT(sky_mesh_difference(p.kept, p.none), 1e-12);
@@ -219,13 +210,12 @@ TEST(SkyChanges, ViewsAreNotKeptThroughAGeometryChangeWhileTheSkyIsDark) {
   // A sky of no diffuse light has no sky layer, so no shafts: a move then drops every view,
   // and the sky brought back afterwards is evaluated afresh.
   Pair p;
-  ChangeSpec dark, back;
-  dark.op = back.op = "set_sky";
-  dark.sky = back.sky = *daylit_room().sky;
-  dark.sky->diffuse_horizontal_lux = 0.0;
+  SkySpec dark_sky = *daylit_room().sky;
+  dark_sky.diffuse_horizontal_lux = 0.0;
+  const Change dark = SetSky{dark_sky}, back = SetSky{*daylit_room().sky};
   ShootingOptions correct_only;
   correct_only.propagate_changes = false;
-  for (SolverState* s : {&p.kept, &p.none}) {
+  for (ImState* s : {&p.kept, &p.none}) {
     apply_change(*s, dark, correct_only);
     apply_change(*s, table_move(), correct_only);
     apply_change(*s, back, correct_only);

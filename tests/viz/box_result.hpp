@@ -2,7 +2,7 @@
 // A tiny result folder with known values, for the viewer tests.
 #include <filesystem>
 
-#include "io/output/vtk_writer.hpp"
+#include "io/vtk/vtk_writer.hpp"
 #include "solver/results.hpp"
 
 namespace imrad::viz_test {

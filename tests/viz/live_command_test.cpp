@@ -33,7 +33,7 @@ TEST(LiveCommand, NeedsASceneFile) {
 }
 
 TEST(LiveCommand, RefusesAStep) {
-  if (!viz_test::has_display()) GTEST_SKIP() << "no X display (run under xvfb-run -a)";
+  IMRAD_REQUIRE_DISPLAY();
   ScratchDir dir("live-cmd");
   const RunResult r = viz_test::run_imrad("view " + occluder() + " --live --step 0", dir.path());
   EXPECT_EQ(r.status, 2) << r.err;
@@ -41,7 +41,7 @@ TEST(LiveCommand, RefusesAStep) {
 }
 
 TEST(LiveCommand, ScreenshotOfTheLiveStateListsTheControls) {
-  if (!viz_test::has_display()) GTEST_SKIP() << "no X display (run under xvfb-run -a)";
+  IMRAD_REQUIRE_DISPLAY();
   ScratchDir dir("live-cmd");
   const auto png = dir.path() / "live.png";
   const RunResult r = viz_test::run_imrad(

@@ -11,7 +11,7 @@
 
 #include "io/scene/scene_loader.hpp"
 #include "solver/dynamic/change_ops.hpp"
-#include "solver/results_builder.hpp"
+#include "solver/results/results_builder.hpp"
 #include "tests/viz/render_scene.hpp"
 #include "viz/live_session.hpp"
 
@@ -31,19 +31,12 @@ std::unique_ptr<LiveSession> solved_session() {
 }
 
 // A fresh solve of the same scene with `changes` applied directly, as `imrad solve` does.
-MultiBlockResult changed_directly(const std::vector<ChangeSpec>& changes) {
+MultiBlockResult changed_directly(const std::vector<Change>& changes) {
   render_test::SolvedScene solved = render_test::solve_box_with_table();
-  for (const ChangeSpec& change : changes) apply_change(*solved.state, change, ShootingOptions{});
+  for (const Change& change : changes) apply_change(*solved.state, change, ShootingOptions{});
   return build_result(*solved.state);
 }
 
-ChangeSpec spec(const std::string& op, const std::string& layer, std::vector<double> values) {
-  ChangeSpec change;
-  change.op = op;
-  change.layer = layer;
-  change.values = std::move(values);
-  return change;
-}
 
 void expect_equal(const std::vector<double>& a, const std::vector<double>& b,
                   const std::string& what) {
@@ -109,7 +102,7 @@ TEST(LiveSession, ReflectanceChangeInTheWorkerEqualsTheDirectChange) {
   ASSERT_EQ(log.size(), 1u);
   EXPECT_EQ(log[0].error, "");
   EXPECT_NE(session->progress_text().find("done"), std::string::npos) << session->progress_text();
-  expect_same_result(*live, changed_directly({spec("set_reflectance", "box", {0.3})}));
+  expect_same_result(*live, changed_directly({SetReflectance{"box", {0.3}}}));
 }
 
 TEST(LiveSession, DimmingThenHidingAndShowingALayerEqualTheDirectChanges) {
@@ -130,14 +123,11 @@ TEST(LiveSession, DimmingThenHidingAndShowingALayerEqualTheDirectChanges) {
 
   // The direct sequence, written out by hand: add = the table's surfaces of the scene.
   const Scene scene = render_test::box_with_table_scene();
-  ChangeSpec add = spec("add", "table", {});
+  AddSurfaces add{"table", {}, scene.layers, scene.materials};
   for (const InputSurface& s : scene.surfaces)
-    if (s.layer == scene.find_layer("table")) add.added_surfaces.push_back(s);
-  add.added_layer_table = scene.layers;
-  add.added_material_table = scene.materials;
-  std::vector<ChangeSpec> direct = {spec("scale_flux", "lamp", {0.5}),
-                                    spec("set_reflectance", "table", {0.7}),
-                                    spec("remove", "table", {})};
+    if (s.layer == scene.find_layer("table")) add.surfaces.push_back(s);
+  std::vector<Change> direct = {ScaleFlux{"lamp", "", 0.5}, SetReflectance{"table", {0.7}},
+                                RemoveLayer{"table"}};
   expect_same_result(*hidden, changed_directly(direct));
 
   session->request(table, 1.0);  // show again: its surfaces back, with the reflectance set live
@@ -148,9 +138,9 @@ TEST(LiveSession, DimmingThenHidingAndShowingALayerEqualTheDirectChanges) {
   ASSERT_EQ(log.size(), 4u);
   for (const LiveApplied& entry : log) EXPECT_EQ(entry.error, "");
   ASSERT_EQ(log[3].changes.size(), 2u);  // add, then set_reflectance 0.7 again
-  EXPECT_EQ(log[3].changes[1].op, "set_reflectance");
-  direct.push_back(add);
-  direct.push_back(spec("set_reflectance", "table", {0.7}));
+  EXPECT_EQ(op_name(log[3].changes[1].op), "set_reflectance");
+  direct.emplace_back(add);
+  direct.emplace_back(SetReflectance{"table", {0.7}});
   expect_same_result(*shown, changed_directly(direct));
 }
 
@@ -179,7 +169,7 @@ TEST(LiveSession, RequestsCoalesceToTheLatestValue) {
       EXPECT_EQ(entry.control, lamp);
       EXPECT_DOUBLE_EQ(entry.value, 0.6);
       ASSERT_EQ(entry.changes.size(), 1u);
-      EXPECT_DOUBLE_EQ(entry.changes[0].values.at(0), 0.6);  // from 1.0
+      EXPECT_DOUBLE_EQ(std::get<ScaleFlux>(entry.changes[0].op).factor, 0.6);  // from 1.0
     }
   }
 
@@ -200,7 +190,7 @@ TEST(LiveSession, SunAltitudeChangeEqualsTheDirectSetSun) {
   const Scene scene = load_scene(std::filesystem::path(IMRAD_SOURCE_DIR) /
                                  "data/scenes/daylit_office.json");
   const auto solved = [&] {
-    auto state = std::make_unique<SolverState>(scene, scene.solver);
+    auto state = std::make_unique<ImState>(scene, scene.solver);
     solve(*state, ShootingOptions{});
     return state;
   };
@@ -219,11 +209,10 @@ TEST(LiveSession, SunAltitudeChangeEqualsTheDirectSetSun) {
   ASSERT_EQ(session.applied().size(), 1u);
   EXPECT_EQ(session.applied()[0].error, "");
 
-  const std::unique_ptr<SolverState> direct = solved();
-  ChangeSpec change = spec("set_sun", "", {});
-  change.sun = *scene.sky->sun;
-  change.sun->altitude_deg = 30.0;
-  apply_change(*direct, change, ShootingOptions{});
+  const std::unique_ptr<ImState> direct = solved();
+  SunSpec sun = *scene.sky->sun;
+  sun.altitude_deg = 30.0;
+  apply_change(*direct, SetSun{sun}, ShootingOptions{});
   expect_same_result(*live, build_result(*direct));
 }
 

@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "solver/results_builder.hpp"
+#include "solver/results/results_builder.hpp"
 #include "tests/viz/render_scene.hpp"
 #include "tests/viz/viz_test_support.hpp"
 #include "viz/array_choice.hpp"
@@ -116,7 +116,7 @@ Stats stats(const viz_test::Image& image) {
 }
 
 TEST_F(LiveView, ScreenshotChangesAfterAReflectanceChange) {
-  if (!viz_test::has_display()) GTEST_SKIP() << "no X display (run under xvfb-run -a)";
+  IMRAD_REQUIRE_DISPLAY();
   const CameraSpec camera;
   write_screenshot(*scene_, camera, 400, 260, dir_.path() / "before.png");
   const int box = find_control(*session_, LiveControlKind::reflectance, "box");

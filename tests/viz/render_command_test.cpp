@@ -10,7 +10,7 @@
 #include <set>
 #include <string>
 
-#include "io/output/exr_writer.hpp"
+#include "io/vtk/exr_writer.hpp"
 #include "tests/viz/render_scene.hpp"
 #include "tests/viz/viz_test_support.hpp"
 #include "viz/render/false_colour.hpp"

@@ -10,8 +10,8 @@
 #include <optional>
 #include <vector>
 
-#include "io/output/vtk_writer.hpp"
-#include "solver/results_builder.hpp"
+#include "io/vtk/vtk_writer.hpp"
+#include "solver/results/results_builder.hpp"
 #include "solver/shooting/shooting.hpp"
 #include "tests/solver/test_scenes.hpp"
 
@@ -42,17 +42,17 @@ inline Scene box_with_table_scene() {
 // The solved state, kept for the reference values.
 struct SolvedScene {
   Scene scene;
-  std::unique_ptr<SolverState> state;
+  std::unique_ptr<ImState> state;
 };
 
 inline SolvedScene solve_box_with_table() {
   SolvedScene solved{box_with_table_scene(), nullptr};
-  solved.state = std::make_unique<SolverState>(solved.scene, solved.scene.solver);
+  solved.state = std::make_unique<ImState>(solved.scene, solved.scene.solver);
   solve(*solved.state, ShootingOptions{});
   return solved;
 }
 
-inline void write_result(const SolverState& state, const std::filesystem::path& dir) {
+inline void write_result(const ImState& state, const std::filesystem::path& dir) {
   std::filesystem::create_directories(dir);
   write_vtm(build_result(state), dir / "result.vtm");
 }
@@ -95,7 +95,7 @@ inline std::optional<ReferenceHit> first_front_hit(const Scene& scene, const Vec
 // The distance from a point of a surface to the nearest edge of the leaves holding it, over
 // every layer's IM: the reconstruction is discontinuous across a leaf edge with a hanging
 // vertex, so there the two sides may both be right.
-inline double leaf_edge_distance_m(const SolverState& state, int surface, const Vec3& point) {
+inline double leaf_edge_distance_m(const ImState& state, int surface, const Vec3& point) {
   double nearest = std::numeric_limits<double>::infinity();
   for (std::size_t l = 0; l < state.layer_count(); ++l) {
     const InteractionMesh* mesh = state.mesh(static_cast<int>(l), surface);
@@ -112,8 +112,8 @@ inline double leaf_edge_distance_m(const SolverState& state, int surface, const 
 
 // L = (ρ E + M) / π at a point of a surface, with E summed over every layer's IM evaluated
 // by the solver's own reconstruction (InteractionMesh::interpolate on the leaf holding it).
-inline double solution_luminance_cd_m2(const SolverState& state, int surface, const Vec3& point) {
-  const ReceiverSurface& r = state.receivers()[static_cast<std::size_t>(surface)];
+inline double solution_luminance_cd_m2(const ImState& state, int surface, const Vec3& point) {
+  const ReceiverSurface& r = state.prepared().receivers()[static_cast<std::size_t>(surface)];
   double lux = 0.0;
   for (std::size_t l = 0; l < state.layer_count(); ++l) {
     const InteractionMesh* mesh = state.mesh(static_cast<int>(l), surface);

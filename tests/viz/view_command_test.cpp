@@ -20,10 +20,6 @@ using viz_test::Rgb;
 using viz_test::RunResult;
 using viz_test::ScratchDir;
 
-#define SKIP_WITHOUT_DISPLAY()                                             \
-  if (!viz_test::has_display()) {                                          \
-    GTEST_SKIP() << "no X display (DISPLAY unset): run under xvfb-run -a"; \
-  }
 
 const Rgb kWhite{255, 255, 255};
 const Rgb kBlue{0, 0, 255};  // the lowest colour of the scale
@@ -95,7 +91,7 @@ TEST_F(ViewCommand, UnknownLayerExits2) {
 // imrad view SCENE.json solves the scene into a temporary folder (progress on stderr), shows
 // it, and removes the folder.
 TEST_F(ViewCommand, SceneFileIsSolvedFirstThenShown) {
-  SKIP_WITHOUT_DISPLAY();
+  IMRAD_REQUIRE_DISPLAY();
   const fs::path png = dir_.path() / "scene.png";
   const RunResult r = viz_test::run_imrad("view '" + std::string(IMRAD_SOURCE_DIR) +
                                               "/data/scenes/occluder.json' --screenshot '" +
@@ -159,7 +155,7 @@ TEST_F(ViewCommand, WithoutADisplayItSaysToUseXvfb) {
 }
 
 TEST_F(ViewCommand, ScreenshotOfASolvedSceneHasTheSizeAndShowsTheScene) {
-  SKIP_WITHOUT_DISPLAY();
+  IMRAD_REQUIRE_DISPLAY();
   const fs::path png = dir_.path() / "occluder.png";
   const RunResult r = viz_test::run_imrad(
       "view '" + out().string() + "' --screenshot '" + png.string() + "' --size 640x400",
@@ -177,7 +173,7 @@ TEST_F(ViewCommand, ScreenshotOfASolvedSceneHasTheSizeAndShowsTheScene) {
 }
 
 TEST_F(ViewCommand, WireframeDrawsDarkMeshLines) {
-  SKIP_WITHOUT_DISPLAY();
+  IMRAD_REQUIRE_DISPLAY();
   const auto dark_count = [&](const std::string& extra) {
     const fs::path png = dir_.path() / "wire.png";
     const RunResult r = viz_test::run_imrad("view '" + out().string() + "' --layer bulb " +
@@ -203,7 +199,7 @@ TEST_F(ViewCommand, WireframeDrawsDarkMeshLines) {
 }
 
 TEST_F(ViewCommand, StepShowsATimeStepOfSolvePvd) {
-  SKIP_WITHOUT_DISPLAY();
+  IMRAD_REQUIRE_DISPLAY();
   const fs::path png = dir_.path() / "step.png";
   const RunResult r = viz_test::run_imrad(
       "view '" + out().string() + "' --step 0 --size 200x100 --screenshot '" + png.string() + "'",
@@ -232,7 +228,7 @@ class ViewColours : public testing::Test {
 };
 
 TEST_F(ViewColours, LayerColoursByThatLayersArrayWithBackFacesCulled) {
-  SKIP_WITHOUT_DISPLAY();
+  IMRAD_REQUIRE_DISPLAY();
   // From above, the ceiling shows its back and is culled: only the floor's E_a (100 = the
   // bottom of the scale) is seen. 5 % of pixels are allowed for anti-aliased edges.
   RunResult run;
@@ -248,7 +244,7 @@ TEST_F(ViewColours, LayerColoursByThatLayersArrayWithBackFacesCulled) {
 }
 
 TEST_F(ViewColours, LayerIsTheSameAsAskingForItsArray) {
-  SKIP_WITHOUT_DISPLAY();
+  IMRAD_REQUIRE_DISPLAY();
   const std::vector<Rgb> by_layer = render("--layer b --camera top");
   const std::vector<Rgb> by_array = render("--array E_b --camera top");
   EXPECT_EQ(by_layer, by_array);

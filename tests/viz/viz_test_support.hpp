@@ -77,6 +77,25 @@ inline bool has_display() {
   return display != nullptr && *display != '\0';
 }
 
+// In CI (CI set) a missing display is a failure: the viewer's tests must run there. Elsewhere
+// (a developer's ctest without xvfb-run) they skip.
+inline bool in_ci() {
+  const char* ci = std::getenv("CI");
+  return ci != nullptr && *ci != '\0' && std::string(ci) != "false";
+}
+
+}  // namespace imrad::viz_test
+
+#define IMRAD_REQUIRE_DISPLAY()                                                           \
+  do {                                                                                    \
+    if (!imrad::viz_test::has_display()) {                                                     \
+      if (imrad::viz_test::in_ci()) GTEST_FAIL() << "no X display in CI: run under xvfb-run -a"; \
+      GTEST_SKIP() << "no X display (DISPLAY unset): run under xvfb-run -a";              \
+    }                                                                                     \
+  } while (false)
+
+namespace imrad::viz_test {
+
 using Rgb = std::array<int, 3>;
 
 struct Image {

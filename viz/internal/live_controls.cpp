@@ -9,7 +9,7 @@
 #include <cmath>
 #include <utility>
 
-#include "io/output/vtk_writer.hpp"
+#include "io/vtk/vtk_writer.hpp"
 
 namespace imrad::viz {
 

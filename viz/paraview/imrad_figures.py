@@ -15,7 +15,7 @@ Writes into FIGDIR (default OUTDIR/figures):
 LAYER defaults to the emitting layer with the most flux. Surfaces are one-sided (SPEC.md §1):
 back faces are culled and lighting is off, as `imrad view` draws them; the camera is the
 viewer's `fit` preset (30 degrees round from -y, 35 degrees up).
-Needs pvpython (ParaView 5.10 or newer); docs/paraview.md explains each step by hand.
+Needs pvpython (ParaView 5.10 or newer); docs/user/paraview.md explains each step by hand.
 """
 import math
 import os

@@ -7,7 +7,7 @@
 #include <string>
 
 #include "io/input_error.hpp"
-#include "io/output/exr_writer.hpp"
+#include "io/vtk/exr_writer.hpp"
 #include "viz/array_units.hpp"
 #include "viz/render/false_colour.hpp"
 #include "viz/render/luminance_image.hpp"

@@ -15,7 +15,7 @@ TEST(SurfacePoints, LatticeCoversEverySurfaceFromInside) {
   Scene scene = testing::grey_scene();
   scene.materials.push_back(Material{"paint", {0.5}, 0.0, false, 1.0});
   testing::add_inward_box(scene, 3.0, 2.0, 2.5, false);
-  const SolverState state(scene, scene.solver);
+  const PreparedScene state(scene, scene.solver);
   const std::vector<SurfacePoint> points = surface_points(state, 200);
   // About the count asked: the lattice spacing is √(A / N), rounded per face.
   EXPECT_GT(points.size(), 150u);

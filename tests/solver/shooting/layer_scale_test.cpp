@@ -2,7 +2,7 @@
 // re-shoot applies to the patches it recomputes (or, unknown, makes the layer re-shoot whole).
 #include <gtest/gtest.h>
 
-#include "solver/shooting/solver_state.hpp"
+#include "solver/shooting/im_state.hpp"
 
 namespace imrad {
 namespace {

@@ -29,8 +29,8 @@ TEST(GreyScene, IsComputedInOneBand) {
   scene.spectrum.photopic_weights = {0.1, 0.6, 0.3};
   scene.materials[0].reflectance = {0.5, 0.5, 0.5};
   scene.luminaires[0].spectrum = {1.0, 1.0, 1.0};
-  SolverState state(scene, scene.solver);
-  EXPECT_EQ(state.bands(), 1);
+  ImState state(scene, scene.solver);
+  EXPECT_EQ(state.prepared().bands(), 1);
   EXPECT_EQ(state.stats().skipped.bands_collapsed, 2u);
 }
 
@@ -43,7 +43,7 @@ TEST(FacingPlates, MeanIlluminanceIsExitanceTimesFormFactor) {
   scene.surfaces.push_back(testing::make_surface(0, testing::rect_z(0, 0, 1, 1, 1.0, false), 0, 0));
   scene.surfaces.push_back(testing::make_surface(1, testing::rect_z(0, 0, 1, 1, 0.0, true), 1, 1));
   scene.solver.min_sample_distance = 0.05;
-  SolverState state(scene, scene.solver);
+  ImState state(scene, scene.solver);
   solve(state, ShootingOptions{});
   const InteractionMesh* m = state.mesh(0, 1);
   ASSERT_NE(m, nullptr);
