@@ -1,6 +1,7 @@
 // imrad bench: sweeps the refinement threshold for each method, measures every run against a
 // path-traced reference at points on the surfaces and on the calculation grids, and writes
-// bench.csv, the time-against-error plot and the ratios at equal error (docs/maintainer/benchmark.md).
+// bench.csv, the time-against-error plot and the ratios at equal error
+// (docs/maintainer/benchmark.md).
 #include <fmt/core.h>
 #include <tbb/global_control.h>
 
@@ -18,8 +19,8 @@
 #include "io/output/process_memory.hpp"
 #include "io/scene/scene_loader.hpp"
 #include "solver/analysis/surface_points.hpp"
-#include "solver/results/grid_results.hpp"
 #include "solver/reference/path_tracer.hpp"
+#include "solver/results/grid_results.hpp"
 #include "solver/shooting/shooting.hpp"
 #include "viz/bench_plot.hpp"
 
@@ -52,7 +53,8 @@ std::vector<double> parse_list(const std::string& text, const std::string& optio
       if (used != item.size() || !(v > 0.0 && v < 1.0)) throw std::invalid_argument(item);
       out.push_back(v);
     } catch (const std::exception&) {
-      throw InputError(option + ": expected numbers in (0, 1) separated by commas, got '" + item + "'");
+      throw InputError(option + ": expected numbers in (0, 1) separated by commas, got '" + item +
+                       "'");
     }
   }
   if (out.empty()) throw InputError(option + ": expected at least one threshold");
@@ -71,7 +73,8 @@ std::optional<std::vector<double>> cached_reference(const std::filesystem::path&
   std::getline(in, line);
   // Keyed by position and normal rounded to 1 µm.
   const auto key = [](const Vec3& q, const Vec3& n) {
-    return fmt::format("{:.6f},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f}", q.x(), q.y(), q.z(), n.x(), n.y(), n.z());
+    return fmt::format("{:.6f},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f}", q.x(), q.y(), q.z(), n.x(),
+                       n.y(), n.z());
   };
   std::unordered_map<std::string, std::pair<double, double>> rows;
   while (std::getline(in, line)) {
@@ -99,8 +102,9 @@ void write_reference(const std::filesystem::path& path, const std::vector<ProbeP
   for (std::size_t i = 0; i < points.size(); ++i) {
     const Vec3& p = points[i].position;
     const Vec3& n = points[i].normal;
-    text += fmt::format("{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{}\n", p.x(), p.y(), p.z(),
-                        n.x(), n.y(), n.z(), r.total_lux[i], r.total_stderr_lux[i], r.point_paths[i]);
+    text += fmt::format("{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{}\n", p.x(),
+                        p.y(), p.z(), n.x(), n.y(), n.z(), r.total_lux[i], r.total_stderr_lux[i],
+                        r.point_paths[i]);
   }
   write_text_atomically(path, text);
 }
@@ -112,7 +116,8 @@ void write_point_errors(const std::filesystem::path& path, const std::vector<Sur
   std::string text = "x,y,z,surface_id,E_reference,E_solution,relative_error_pct\n";
   for (std::size_t i = 0; i < points.size(); ++i) {
     const Vec3& p = points[i].probe.position;
-    const double relative = reference[i] > 0.0 ? 100.0 * (values[i] - reference[i]) / reference[i] : 0.0;
+    const double relative =
+        reference[i] > 0.0 ? 100.0 * (values[i] - reference[i]) / reference[i] : 0.0;
     text += fmt::format("{:.6g},{:.6g},{:.6g},{},{:.6g},{:.6g},{:.4g}\n", p.x(), p.y(), p.z(),
                         points[i].surface_id, reference[i], values[i], relative);
   }
@@ -136,8 +141,10 @@ int run_bench(const BenchArgs& args) {
     std::stringstream in(args.methods);
     std::string m;
     while (std::getline(in, m, ','))
-      if (m == "im" || m == "hr") methods.push_back(m);
-      else throw InputError("--methods: expected im and/or hr separated by commas, got '" + m + "'");
+      if (m == "im" || m == "hr")
+        methods.push_back(m);
+      else
+        throw InputError("--methods: expected im and/or hr separated by commas, got '" + m + "'");
   }
   const auto threads = limit_threads(base_settings.threads);
   const std::filesystem::path out(args.out_dir);
@@ -168,17 +175,18 @@ int run_bench(const BenchArgs& args) {
       write_reference(cache, all, r);
       reference = r.total_lux;
       reference_stderr = r.total_stderr_lux;
-      printer.message(fmt::format("bench: reference at {} points in {:.1f} s -> {}", all.size(), r.wall_s,
-                                  cache.string()));
+      printer.message(fmt::format("bench: reference at {} points in {:.1f} s -> {}", all.size(),
+                                  r.wall_s, cache.string()));
     }
   }
   double worst_stderr_pct = 0.0;
   for (std::size_t i = 0; i < reference.size(); ++i)
-    if (reference[i] > 0.0) worst_stderr_pct = std::max(worst_stderr_pct, 100.0 * reference_stderr[i] / reference[i]);
-  const std::vector<double> surface_reference(reference.begin(),
-                                              reference.begin() + static_cast<std::ptrdiff_t>(points.surface.size()));
-  const std::vector<double> grid_reference(reference.begin() + static_cast<std::ptrdiff_t>(points.surface.size()),
-                                           reference.end());
+    if (reference[i] > 0.0)
+      worst_stderr_pct = std::max(worst_stderr_pct, 100.0 * reference_stderr[i] / reference[i]);
+  const std::vector<double> surface_reference(
+      reference.begin(), reference.begin() + static_cast<std::ptrdiff_t>(points.surface.size()));
+  const std::vector<double> grid_reference(
+      reference.begin() + static_cast<std::ptrdiff_t>(points.surface.size()), reference.end());
 
   std::vector<BenchRun> runs;
   for (const std::string& method : methods)
@@ -213,28 +221,34 @@ int run_bench(const BenchArgs& args) {
         const std::uint64_t peak = peak_rss_bytes();
         run.peak_rss_bytes = peak_reset && peak > rss_before ? peak - rss_before : 0;
         run.stats = state.stats();
-        const std::vector<double> surface_values = result_values_at(result, points.surface, "E_total");
+        const std::vector<double> surface_values =
+            result_values_at(result, points.surface, "E_total");
         run.surfaces = compare_to_reference(surface_values, surface_reference);
-        write_point_errors(out / "points" / fmt::format("{}_{}.csv", method, t), points.surface, surface_values,
-                           surface_reference);
-        if (!points.grid.empty()) run.grids = compare_to_reference(probe(state, points.grid).total_lux, grid_reference);
+        write_point_errors(out / "points" / fmt::format("{}_{}.csv", method, t), points.surface,
+                           surface_values, surface_reference);
+        if (!points.grid.empty())
+          run.grids = compare_to_reference(probe(state, points.grid).total_lux, grid_reference);
       }
-      printer.message(fmt::format("bench: {} threshold {:<6} {:8.3f} s  {:9} patches {:9} links  surfaces "
-                                  "RMS {:.3f}% max {:.2f}%  grids RMS {:.3f}%",
-                                  method, t, run.wall_s, run.stats.patches, run.stats.links,
-                                  run.surfaces.rms_pct, run.surfaces.max_pct, run.grids.rms_pct));
+      printer.message(
+          fmt::format("bench: {} threshold {:<6} {:8.3f} s  {:9} patches {:9} links  surfaces "
+                      "RMS {:.3f}% max {:.2f}%  grids RMS {:.3f}%",
+                      method, t, run.wall_s, run.stats.patches, run.stats.links,
+                      run.surfaces.rms_pct, run.surfaces.max_pct, run.grids.rms_pct));
       runs.push_back(std::move(run));
       write_bench_csv(runs, out / "bench.csv");  // after every run: a long sweep keeps its rows
     }
 
-  std::string summary = fmt::format("scene {}\nreference: {} surface points, {} grid points, largest relative "
-                                    "standard error {:.3f}%\n",
-                                    scene.source_path, points.surface.size(), points.grid.size(), worst_stderr_pct);
-  summary += equal_error_summary(runs, {5.0, 2.0, 1.0});  // the issue asks 5% and 1%; 2% shows where the curves cross
+  std::string summary = fmt::format(
+      "scene {}\nreference: {} surface points, {} grid points, largest relative "
+      "standard error {:.3f}%\n",
+      scene.source_path, points.surface.size(), points.grid.size(), worst_stderr_pct);
+  summary += equal_error_summary(
+      runs, {5.0, 2.0, 1.0});  // the issue asks 5% and 1%; 2% shows where the curves cross
   const double table_threshold = [&] {
     double best = thresholds.front();
     for (const double t : thresholds)
-      if (std::abs(std::log(t / scene.solver.relative_error)) < std::abs(std::log(best / scene.solver.relative_error)))
+      if (std::abs(std::log(t / scene.solver.relative_error)) <
+          std::abs(std::log(best / scene.solver.relative_error)))
         best = t;
     return best;
   }();
@@ -254,7 +268,8 @@ int run_bench(const BenchArgs& args) {
         if (grids && points.grid.empty()) continue;
         PlotSpec spec;
         spec.title = "imrad bench: " + scene.name + (grids ? " (grids)" : " (surfaces)");
-        spec.x_title = grids ? "RMS relative error at the grid points (%)" : "RMS relative error on the surfaces (%)";
+        spec.x_title = grids ? "RMS relative error at the grid points (%)"
+                             : "RMS relative error on the surfaces (%)";
         spec.y_title = "run time (s)";
         for (const std::string& method : methods) {
           PlotCurve curve;

@@ -27,14 +27,16 @@ struct BenchRun {
 
 // E_i against the reference r_i where r_i > 1% of the reference's mean: below that a relative
 // error means nothing (shadows of a few lux).
-ErrorSummary compare_to_reference(const std::vector<double>& values, const std::vector<double>& reference);
+ErrorSummary compare_to_reference(const std::vector<double>& values,
+                                  const std::vector<double>& reference);
 
 void write_bench_csv(const std::vector<BenchRun>& runs, const std::filesystem::path& path);
 
 // Per method, run time and memory interpolated (log–log, along its threshold sweep) at the
 // first crossing of each target error, on the surfaces and on the grids, and the ratios
 // HR / IM: the benchmark's verdict.
-std::string equal_error_summary(const std::vector<BenchRun>& runs, const std::vector<double>& targets_pct);
+std::string equal_error_summary(const std::vector<BenchRun>& runs,
+                                const std::vector<double>& targets_pct);
 
 // The seed paper's Results table: per method, time, patches, links, sample points,
 // interaction meshes and memory per structure, for the runs at `threshold`.

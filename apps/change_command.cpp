@@ -42,8 +42,9 @@ int run_change(const ChangeArgs& args) {
   }
   // Validated as the next entry of the scene's "changes" after those the state has seen.
   // Relative paths in it resolve against the scene's folder, as in the scene's own list.
-  const Change change = parse_change(args.op, "--op", *loaded.scene, loaded.changes,
-                                         std::filesystem::path(loaded.scene->source_path).parent_path());
+  const Change change =
+      parse_change(args.op, "--op", *loaded.scene, loaded.changes,
+                   std::filesystem::path(loaded.scene->source_path).parent_path());
 
   ImState& state = *loaded.state;
   state.stats().wall_s["load_state"] = load_s;
@@ -73,8 +74,9 @@ int run_change(const ChangeArgs& args) {
     save_state(args.save_state, state, options, changes);
   }
   const ChangeStats& cs = stats.changes.back();
-  printer.message(fmt::format("{}: correction {:.3f} s, propagation {:.3f} s after loading {:.3f} s -> {}",
-                              op_name(change.op), cs.correction_s, cs.propagation_s, load_s, out.string()));
+  printer.message(
+      fmt::format("{}: correction {:.3f} s, propagation {:.3f} s after loading {:.3f} s -> {}",
+                  op_name(change.op), cs.correction_s, cs.propagation_s, load_s, out.string()));
   return 0;
 }
 

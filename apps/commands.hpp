@@ -64,7 +64,7 @@ int run_probe(const ProbeArgs& args);
 // imrad reference: path-traced illuminance at probe points (docs/maintainer/reference.md).
 struct ReferenceArgs {
   std::string scene, points, out_csv;
-  std::optional<int> samples;        // default: kDefaultReferenceSamples
+  std::optional<int> samples;          // default: kDefaultReferenceSamples
   std::optional<double> target_error;  // relative; default ReferenceSettings', 0: fixed count
   std::optional<int> max_samples;
   std::optional<std::uint64_t> seed;  // default: the scene's solver seed

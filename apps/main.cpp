@@ -19,9 +19,11 @@ void add_solver_options(CLI::App* cmd, imrad::SolverOverrides& o) {
   for (const imrad::SolverSettingInfo& info : imrad::solver_setting_table()) {
     if (info.cli.empty()) continue;
     std::optional<std::string>& slot = o.given[std::string(info.key)];
-    CLI::Option* option = cmd->add_option(std::string(info.cli), slot, std::string(info.description));
+    CLI::Option* option =
+        cmd->add_option(std::string(info.cli), slot, std::string(info.description));
     if (info.is_text()) {
-      option->check(CLI::IsMember(std::vector<std::string>(info.choices.begin(), info.choices.end())));
+      option->check(
+          CLI::IsMember(std::vector<std::string>(info.choices.begin(), info.choices.end())));
       continue;
     }
     const bool integer = info.is_integer();
@@ -63,9 +65,10 @@ int main(int argc, char** argv) {
   solve_cmd->add_flag("--full-propagation", solve.full_propagation,
                       "correct and propagate changes by whole re-shoots, as the paper does, not "
                       "by shooting only what changed where it can change (for comparisons)");
-  solve_cmd->add_flag("--rebuild-shadows", solve.rebuild_shadows,
-                      "correct remove, add and move by recomputing every patch in a shadow shaft, not by gathering "
-                      "only the light the object cuts (for comparisons)");
+  solve_cmd->add_flag(
+      "--rebuild-shadows", solve.rebuild_shadows,
+      "correct remove, add and move by recomputing every patch in a shadow shaft, not by gathering "
+      "only the light the object cuts (for comparisons)");
   solve_cmd->add_flag("--quiet", solve.quiet, "no progress output");
   solve_cmd->add_option("--save-state", solve.save_state,
                         "write the solved state (after the changes) to this file");
@@ -73,17 +76,21 @@ int main(int argc, char** argv) {
   imrad::ChangeArgs change;
   CLI::App* change_cmd =
       app.add_subcommand("change", "apply one dynamic change to a saved state and write results");
-  change_cmd->add_option("state", change.state, "state file (imrad solve --save-state)")->required();
-  change_cmd->add_option("--op", change.op, "the change, JSON as an entry of \"changes\"")->required();
+  change_cmd->add_option("state", change.state, "state file (imrad solve --save-state)")
+      ->required();
+  change_cmd->add_option("--op", change.op, "the change, JSON as an entry of \"changes\"")
+      ->required();
   change_cmd->add_option("-o,--out", change.out_dir, "output folder")->required();
   change_cmd->add_option("--save-state", change.save_state, "write the changed state to this file");
   change_cmd->add_option("--threads", change.threads, "worker threads, 0 = all cores")
       ->check(CLI::NonNegativeNumber);
-  change_cmd->add_flag("--full-propagation", change.full_propagation,
-                       "correct and propagate by whole re-shoots, as the paper does (for comparisons)");
-  change_cmd->add_flag("--rebuild-shadows", change.rebuild_shadows,
-                       "correct remove, add and move by recomputing every patch in a shadow shaft, not by gathering "
-                       "only the light the object cuts (for comparisons)");
+  change_cmd->add_flag(
+      "--full-propagation", change.full_propagation,
+      "correct and propagate by whole re-shoots, as the paper does (for comparisons)");
+  change_cmd->add_flag(
+      "--rebuild-shadows", change.rebuild_shadows,
+      "correct remove, add and move by recomputing every patch in a shadow shaft, not by gathering "
+      "only the light the object cuts (for comparisons)");
   change_cmd->add_flag("--quiet", change.quiet, "no progress output");
 
   imrad::ProbeArgs probe;
@@ -93,12 +100,14 @@ int main(int argc, char** argv) {
   probe_cmd->add_option("-o,--out", probe.out_csv, "result CSV")->required();
   add_solver_options(probe_cmd, probe.overrides);
   probe_cmd->add_flag("--after-changes", probe.after_changes, "apply the scene's changes first");
-  probe_cmd->add_flag("--full-propagation", probe.full_propagation,
-                      "correct and propagate the changes by whole re-shoots, as the paper does (for "
-                      "comparisons)");
-  probe_cmd->add_flag("--rebuild-shadows", probe.rebuild_shadows,
-                      "correct remove, add and move by recomputing every patch in a shadow shaft, not by gathering "
-                      "only the light the object cuts (for comparisons)");
+  probe_cmd->add_flag(
+      "--full-propagation", probe.full_propagation,
+      "correct and propagate the changes by whole re-shoots, as the paper does (for "
+      "comparisons)");
+  probe_cmd->add_flag(
+      "--rebuild-shadows", probe.rebuild_shadows,
+      "correct remove, add and move by recomputing every patch in a shadow shaft, not by gathering "
+      "only the light the object cuts (for comparisons)");
   probe_cmd->add_flag("--quiet", probe.quiet, "no progress output");
 
   imrad::ReferenceArgs reference;
@@ -107,12 +116,18 @@ int main(int argc, char** argv) {
   reference_cmd->add_option("scene", reference.scene, "scene JSON")->required();
   reference_cmd->add_option("--points", reference.points, "CSV of x,y,z,nx,ny,nz")->required();
   reference_cmd->add_option("-o,--out", reference.out_csv, "result CSV")->required();
-  reference_cmd->add_option("--samples", reference.samples, "paths per point in the first round (default 16384)")
+  reference_cmd
+      ->add_option("--samples", reference.samples,
+                   "paths per point in the first round (default 16384)")
       ->check(CLI::Range(2, 1 << 30));
-  reference_cmd->add_option("--target-error", reference.target_error,
-                            "relative standard error of E_total to reach with more paths (default 0.003, 0: off)")
+  reference_cmd
+      ->add_option(
+          "--target-error", reference.target_error,
+          "relative standard error of E_total to reach with more paths (default 0.003, 0: off)")
       ->check(CLI::Range(0.0, 1.0));
-  reference_cmd->add_option("--max-samples", reference.max_samples, "paths per point at most (default 262144)")
+  reference_cmd
+      ->add_option("--max-samples", reference.max_samples,
+                   "paths per point at most (default 262144)")
       ->check(CLI::Range(2, 1 << 30));
   reference_cmd->add_option("--seed", reference.seed, "random seed (default: the scene's)");
   reference_cmd->add_option("--threads", reference.threads, "worker threads, 0 = all cores")
@@ -121,18 +136,25 @@ int main(int argc, char** argv) {
 
   imrad::BenchArgs bench;
   CLI::App* bench_cmd = app.add_subcommand(
-      "bench", "run time against error: threshold sweep of im and hr against the path-traced reference");
+      "bench",
+      "run time against error: threshold sweep of im and hr against the path-traced reference");
   bench_cmd->add_option("scene", bench.scene, "scene JSON")->required();
-  bench_cmd->add_option("-o,--out", bench.out_dir, "output folder (bench.csv, bench.png, reference.csv)")
+  bench_cmd
+      ->add_option("-o,--out", bench.out_dir, "output folder (bench.csv, bench.png, reference.csv)")
       ->required();
   bench_cmd->add_option("--methods", bench.methods, "im,hr (default both)");
-  bench_cmd->add_option("--hr-criterion", bench.hr_criterion, "HR refinement: bf (default) or illuminance")
+  bench_cmd
+      ->add_option("--hr-criterion", bench.hr_criterion,
+                   "HR refinement: bf (default) or illuminance")
       ->check(CLI::IsMember({"bf", "illuminance"}));
   bench_cmd->add_option("--thresholds", bench.thresholds,
                         "refinement thresholds (default 0.32,0.16,0.08,0.04,0.02,0.01,0.005)");
-  bench_cmd->add_option("--samples", bench.samples, "reference paths per point, first round (default 16384)")
+  bench_cmd
+      ->add_option("--samples", bench.samples,
+                   "reference paths per point, first round (default 16384)")
       ->check(CLI::Range(2, 1 << 30));
-  bench_cmd->add_option("--surface-points", bench.surface_points, "points on the surfaces (default 300)")
+  bench_cmd
+      ->add_option("--surface-points", bench.surface_points, "points on the surfaces (default 300)")
       ->check(CLI::Range(1, 1000000));
   bench_cmd->add_option("--threads", bench.threads, "worker threads, 0 = all cores")
       ->check(CLI::NonNegativeNumber);
@@ -146,7 +168,8 @@ int main(int argc, char** argv) {
 
   imrad::ViewArgs view;
   CLI::App* view_cmd = app.add_subcommand("view", "show a solved output (window or PNG)");
-  view_cmd->add_option("input", view.input, "output folder, .vtm, .pvd, or a scene JSON to solve first")
+  view_cmd
+      ->add_option("input", view.input, "output folder, .vtm, .pvd, or a scene JSON to solve first")
       ->required();
   view_cmd->add_option("--array", view.array, "colour by this array (default E_total)");
   view_cmd->add_option("--layer", view.layer, "colour by E_<layer>; its mesh for --wireframe");

@@ -2,8 +2,8 @@
 
 #include <chrono>
 
-#include "io/vtk/exr_writer.hpp"
 #include "io/output/table_writer.hpp"
+#include "io/vtk/exr_writer.hpp"
 #include "io/vtk/vtk_writer.hpp"
 #include "solver/results/grid_results.hpp"
 #include "solver/results/results_builder.hpp"
@@ -52,10 +52,11 @@ void OutputFolder::write_final(ImState& state) {
     if (daylight_factor) table.columns.push_back("DF_percent");
     std::vector<std::pair<std::string, std::vector<float>>> channels;
     channels.emplace_back("E_total", std::vector<float>());
-    for (const std::string& n : g.values.layer_names) channels.emplace_back("E_" + n, std::vector<float>());
+    for (const std::string& n : g.values.layer_names)
+      channels.emplace_back("E_" + n, std::vector<float>());
     for (std::size_t i = 0; i < g.points.size(); ++i) {
       const ProbePoint& p = g.points[i];
-      std::vector<double> row = {p.position.x(), p.position.y(), p.position.z(), p.normal.x(),
+      std::vector<double> row = {p.position.x(), p.position.y(), p.position.z(),       p.normal.x(),
                                  p.normal.y(),   p.normal.z(),   g.values.total_lux[i]};
       row.insert(row.end(), g.values.lux[i].begin(), g.values.lux[i].end());
       if (daylight_factor) row.push_back(100.0 * g.values.total_lux[i] / df_reference_lux);

@@ -1,4 +1,5 @@
-// imrad reference: the path-traced illuminance reference at probe points (docs/maintainer/reference.md).
+// imrad reference: the path-traced illuminance reference at probe points
+// (docs/maintainer/reference.md).
 #include <fmt/core.h>
 #include <tbb/global_control.h>
 
@@ -38,12 +39,16 @@ int run_reference(const ReferenceArgs& args) {
   PointTable table;
   table.columns = {"id", "x", "y", "z", "E_total", "E_total_stderr", "paths"};
   for (const std::string& name : result.layer_names) table.columns.push_back("E_" + name);
-  for (const std::string& name : result.layer_names) table.columns.push_back("E_" + name + "_stderr");
+  for (const std::string& name : result.layer_names)
+    table.columns.push_back("E_" + name + "_stderr");
   double worst_relative = 0.0;
   for (std::size_t i = 0; i < points.size(); ++i) {
-    std::vector<double> row = {static_cast<double>(i),     points[i].position.x(),
-                               points[i].position.y(),     points[i].position.z(),
-                               result.total_lux[i],        result.total_stderr_lux[i],
+    std::vector<double> row = {static_cast<double>(i),
+                               points[i].position.x(),
+                               points[i].position.y(),
+                               points[i].position.z(),
+                               result.total_lux[i],
+                               result.total_stderr_lux[i],
                                static_cast<double>(result.point_paths[i])};
     row.insert(row.end(), result.lux[i].begin(), result.lux[i].end());
     row.insert(row.end(), result.stderr_lux[i].begin(), result.stderr_lux[i].end());
@@ -55,8 +60,8 @@ int run_reference(const ReferenceArgs& args) {
   printer.message(fmt::format(
       "reference: {} points, {:.3g} paths in {:.1f} s ({:.3g} rays), largest relative standard "
       "error of E_total {:.3f}%",
-      points.size(), static_cast<double>(result.paths), result.wall_s, static_cast<double>(result.rays_cast),
-      100.0 * worst_relative));
+      points.size(), static_cast<double>(result.paths), result.wall_s,
+      static_cast<double>(result.rays_cast), 100.0 * worst_relative));
   return 0;
 }
 

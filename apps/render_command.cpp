@@ -14,7 +14,6 @@
 namespace imrad {
 namespace {
 
-
 // "LO,HI" → a colour range (checked against the scale by run_renderer).
 ColorRange parse_range(const std::string& text) {
   const std::size_t comma = text.find(',');

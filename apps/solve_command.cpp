@@ -16,13 +16,13 @@
 #include "io/output/process_memory.hpp"
 #include "io/output/pvd_writer.hpp"
 #include "io/output/stats_writer.hpp"
-#include "io/vtk/vtk_writer.hpp"
 #include "io/scene/scene_loader.hpp"
 #include "io/state/state_file.hpp"
-#include "solver/results/results_builder.hpp"
+#include "io/vtk/vtk_writer.hpp"
 #include "solver/dynamic/change_ops.hpp"
 #include "solver/hr/hr_solution.hpp"
 #include "solver/hr/hr_solver.hpp"
+#include "solver/results/results_builder.hpp"
 #include "solver/scene/solver_settings_table.hpp"
 #include "solver/shooting/shooting.hpp"
 
@@ -35,10 +35,14 @@ void SolverOverrides::apply(SolverSettings& settings) const {
     std::visit(
         [&](auto member) {
           using T = std::decay_t<decltype(settings.*member)>;
-          if constexpr (std::is_same_v<T, std::string>) settings.*member = *text;
-          else if constexpr (std::is_same_v<T, double>) settings.*member = std::stod(*text);
-          else if constexpr (std::is_same_v<T, int>) settings.*member = std::stoi(*text);
-          else settings.*member = static_cast<T>(std::stoul(*text));
+          if constexpr (std::is_same_v<T, std::string>)
+            settings.*member = *text;
+          else if constexpr (std::is_same_v<T, double>)
+            settings.*member = std::stod(*text);
+          else if constexpr (std::is_same_v<T, int>)
+            settings.*member = std::stoi(*text);
+          else
+            settings.*member = static_cast<T>(std::stoul(*text));
         },
         info->member);
   }
@@ -57,15 +61,18 @@ void check_method(const SolverSettings& settings) {
 
 // Dynamic changes are the interaction meshes' business: HR has no per-layer meshes to scale or
 // recompute, so a scene's changes are refused rather than silently re-solved.
-void check_changes_for_method(const SolverSettings& settings, const SceneFile& file, bool applying) {
+void check_changes_for_method(const SolverSettings& settings, const SceneFile& file,
+                              bool applying) {
   if (settings.method == "hr" && applying && !file.changes.empty())
-    throw InputError(file.scene.source_path + ": changes[0]: dynamic changes need method \"im\"; "
+    throw InputError(file.scene.source_path +
+                     ": changes[0]: dynamic changes need method \"im\"; "
                      "run the HR baseline with --no-changes");
 }
 
 void solve_with_method(ImState& state, const ShootingOptions& options) {
   if (state.prepared().settings().method == "hr") {
-    state.set_surface_solution(solve_hr(state.prepared(), hr_settings_from(state.prepared().settings()),
+    state.set_surface_solution(solve_hr(state.prepared(),
+                                        hr_settings_from(state.prepared().settings()),
                                         options.progress, state.stats()));
     if (options.on_step) options.on_step(state.stats().iterations);
     return;
@@ -82,7 +89,8 @@ int run_solve(const SolveArgs& args) {
   args.overrides.apply(settings);
   check_method(settings);
   if (!args.save_state.empty() && settings.method != "im")
-    throw InputError("--save-state: a state can be saved for method \"im\" only (interaction meshes)");
+    throw InputError(
+        "--save-state: a state can be saved for method \"im\" only (interaction meshes)");
   const auto threads = limit_threads(settings.threads);
 
   const auto build_start = std::chrono::steady_clock::now();
@@ -106,7 +114,8 @@ int run_solve(const SolveArgs& args) {
 
   // Dynamic changes, in order: each corrected and propagated, each a new time step.
   std::string change_failure;
-  if (!args.no_changes) change_failure = apply_changes(state, file.changes, options, printer, &folder);
+  if (!args.no_changes)
+    change_failure = apply_changes(state, file.changes, options, printer, &folder);
 
   const auto write_start = std::chrono::steady_clock::now();
   folder.write_final(state);
@@ -143,15 +152,17 @@ std::string apply_changes(ImState& state, const std::vector<Change>& changes,
     const Change& change = changes[i];
     try {
       ChangeStats cs = apply_change(state, change, options);
-      printer.message(fmt::format("change {} ({}): correction {:.3f} s, propagation {:.3f} s, "
-                                  "{} iterations ({} delta shots), {} meshes scaled, {} recomputed",
-                                  i + 1, op_name(change.op), cs.correction_s, cs.propagation_s,
-                                  cs.iterations, cs.delta_shots, cs.meshes_scaled, cs.meshes_recomputed));
+      printer.message(
+          fmt::format("change {} ({}): correction {:.3f} s, propagation {:.3f} s, "
+                      "{} iterations ({} delta shots), {} meshes scaled, {} recomputed",
+                      i + 1, op_name(change.op), cs.correction_s, cs.propagation_s, cs.iterations,
+                      cs.delta_shots, cs.meshes_scaled, cs.meshes_recomputed));
       state.stats().changes.push_back(cs);
       if (folder) folder->write_step(state);
     } catch (const std::invalid_argument& e) {
       // The state stays as it was before this change; its files are still written.
-      return fmt::format("{}: change '{}' not applied: {}", change.json_path, op_name(change.op), e.what());
+      return fmt::format("{}: change '{}' not applied: {}", change.json_path, op_name(change.op),
+                         e.what());
     }
   }
   return {};

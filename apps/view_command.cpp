@@ -13,19 +13,18 @@
 #include <system_error>
 
 #include "apps/commands.hpp"
-#include "apps/size_option.hpp"
 #include "apps/progress_printer.hpp"
+#include "apps/size_option.hpp"
 #include "io/input_error.hpp"
 #include "io/scene/scene_loader.hpp"
-#include "solver/shooting/shooting.hpp"
 #include "solver/shooting/im_state.hpp"
+#include "solver/shooting/shooting.hpp"
 #include "viz/camera_preset.hpp"
 #include "viz/live_viewer.hpp"
 #include "viz/viewer.hpp"
 
 namespace imrad {
 namespace {
-
 
 // A fresh folder under the temporary directory, removed with everything in it at the end.
 class TemporaryFolder {
@@ -67,18 +66,21 @@ ViewOptions view_options(const ViewArgs& args, const std::filesystem::path& inpu
 // imrad view SCENE.json --live: solved here (as imrad solve, with the scene's changes) into a
 // state the viewer keeps and changes; nothing is written but the viewer's scratch files.
 int view_live(const ViewArgs& args) {
-  if (args.step) throw InputError("--step: a live view shows the state as it is now");  // before solving
+  if (args.step)
+    throw InputError("--step: a live view shows the state as it is now");  // before solving
   const SceneFile file = load_scene_file(args.input);
   const Scene& scene = file.scene;
   const SolverSettings& settings = scene.solver;
   if (settings.method != "im") {
-    throw InputError(args.input + ": --live needs solver.method \"im\" (dynamic changes work on "
-                     "interaction meshes), not \"" + settings.method + "\"");
+    throw InputError(args.input +
+                     ": --live needs solver.method \"im\" (dynamic changes work on "
+                     "interaction meshes), not \"" +
+                     settings.method + "\"");
   }
   std::unique_ptr<tbb::global_control> threads;
   if (settings.threads > 0) {
-    threads = std::make_unique<tbb::global_control>(
-        tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(settings.threads));
+    threads = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism,
+                                                    static_cast<std::size_t>(settings.threads));
   }
   std::cerr << "imrad view: solving " << args.input << " in memory (--live)\n";
   auto state = std::make_unique<ImState>(scene, settings);
@@ -101,7 +103,8 @@ int view_live(const ViewArgs& args) {
 // it, and removes the folder.
 int view_scene_file(const ViewArgs& args) {
   const std::filesystem::path scene(args.input);
-  if (!std::filesystem::is_regular_file(scene)) throw InputError(args.input + ": no such scene file");
+  if (!std::filesystem::is_regular_file(scene))
+    throw InputError(args.input + ": no such scene file");
   view_options(args, scene);  // bad --size or --camera: exit 2 before solving
   if (const std::optional<std::string> problem = viewer_unavailable()) {
     std::cerr << *problem << "\n";  // nothing to show the result on: do not solve for nothing
@@ -122,7 +125,8 @@ int view_scene_file(const ViewArgs& args) {
 
 int run_view(const ViewArgs& args) {
   if (args.live && std::filesystem::path(args.input).extension() != ".json") {
-    throw InputError("--live: " + args.input + ": expected a SCENE.json (the viewer solves it and "
+    throw InputError("--live: " + args.input +
+                     ": expected a SCENE.json (the viewer solves it and "
                      "keeps the state to change)");
   }
   if (std::filesystem::path(args.input).extension() == ".json") return view_scene_file(args);

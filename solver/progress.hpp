@@ -6,8 +6,8 @@
 namespace imrad {
 
 struct ProgressEvent {
-  std::string phase;   // "build", "shoot", "results", ...
-  std::string layer;   // the shooting layer, if any
+  std::string phase;  // "build", "shoot", "results", ...
+  std::string layer;  // the shooting layer, if any
   int iteration = 0;
   std::size_t done = 0, total = 0;  // receivers done in this phase
   double residue_ratio = 0.0;

@@ -24,9 +24,7 @@ struct PolygonMeshBlock {
   std::vector<NamedArray> point_arrays;
   std::vector<NamedArray> cell_arrays;
 
-  std::size_t cell_count() const {
-    return cell_offsets.empty() ? 0 : cell_offsets.size() - 1;
-  }
+  std::size_t cell_count() const { return cell_offsets.empty() ? 0 : cell_offsets.size() - 1; }
 };
 
 // Field data shared by the whole multiblock (SPEC.md §4).

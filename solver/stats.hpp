@@ -8,8 +8,8 @@
 namespace imrad {
 
 struct SkippedWork {
-  std::uint64_t culled_pairs = 0;         // emitter/receiver pairs that cannot exchange light
-  std::uint64_t unoccluded_pairs = 0;     // pairs proven unoccluded: no shadow rays cast
+  std::uint64_t culled_pairs = 0;      // emitter/receiver pairs that cannot exchange light
+  std::uint64_t unoccluded_pairs = 0;  // pairs proven unoccluded: no shadow rays cast
   std::uint64_t receivers_facing_away = 0;
   std::uint64_t bands_collapsed = 0;      // declared bands not computed (grey scene)
   std::uint64_t natural_light_pairs = 0;  // receivers that see no portal, or face from the sun
@@ -23,7 +23,9 @@ struct MemoryBytes {
   std::uint64_t links = 0;
   std::uint64_t acceleration_structure = 0;
   std::uint64_t sky_views = 0;  // kept for changes of sky and sun (sky_view_cache.hpp)
-  std::uint64_t total() const { return patches + samples + meshes + links + acceleration_structure + sky_views; }
+  std::uint64_t total() const {
+    return patches + samples + meshes + links + acceleration_structure + sky_views;
+  }
 };
 
 struct ChangeStats {
@@ -50,9 +52,9 @@ struct Stats {
   std::string stop_reason = "converged";
   std::map<std::string, double> wall_s;  // "total" and one entry per phase
   std::uint64_t rays_cast = 0;
-  std::uint64_t patches = 0;        // nodes of all interaction meshes
+  std::uint64_t patches = 0;  // nodes of all interaction meshes
   std::uint64_t leaf_patches = 0;
-  std::uint64_t sample_points = 0;  // extra sample points (not patch vertices)
+  std::uint64_t sample_points = 0;            // extra sample points (not patch vertices)
   std::uint64_t illuminance_evaluations = 0;  // vertices + samples computed
   std::uint64_t interaction_meshes = 0;
   std::uint64_t links = 0;  // HR only

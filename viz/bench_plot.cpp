@@ -43,8 +43,9 @@ void style_axis(vtkAxis* axis, const std::string& title) {
 
 std::optional<std::string> plot_unavailable() {
   if (!viz::rendering_unavailable()) return std::nullopt;
-  return std::string("cannot draw the plot: this VTK needs an X server even off screen; run "
-                     "under a virtual one: xvfb-run -a imrad bench ...");
+  return std::string(
+      "cannot draw the plot: this VTK needs an X server even off screen; run "
+      "under a virtual one: xvfb-run -a imrad bench ...");
 }
 
 void write_log_log_plot(const PlotSpec& spec, const std::filesystem::path& png_path) {
@@ -82,7 +83,8 @@ void write_log_log_plot(const PlotSpec& spec, const std::filesystem::path& png_p
     line->SetInputData(table, 0, 1);
     line->SetColor(rgb[0], rgb[1], rgb[2], 255);
     line->SetWidth(3.0);
-    if (auto* points = vtkPlotPoints::SafeDownCast(line)) points->SetMarkerStyle(vtkPlotPoints::CIRCLE);
+    if (auto* points = vtkPlotPoints::SafeDownCast(line))
+      points->SetMarkerStyle(vtkPlotPoints::CIRCLE);
   }
   view->GetRenderWindow()->Render();
   vtkNew<vtkWindowToImageFilter> grab;
@@ -99,8 +101,9 @@ void write_log_log_plot(const PlotSpec& spec, const std::filesystem::path& png_p
   if (writer->GetErrorCode() != 0 || !std::filesystem::exists(temp)) {
     std::error_code ignored;
     std::filesystem::remove(temp, ignored);
-    throw std::runtime_error("cannot write " + png_path.string() +
-                             (captured.first_message().empty() ? "" : ": " + captured.first_message()));
+    throw std::runtime_error(
+        "cannot write " + png_path.string() +
+        (captured.first_message().empty() ? "" : ": " + captured.first_message()));
   }
   std::filesystem::rename(temp, png_path);
 }

@@ -9,8 +9,8 @@
 namespace imrad {
 
 struct PlotCurve {
-  std::string name;           // legend entry
-  std::vector<double> x, y;   // positive values (log axes); points in drawing order
+  std::string name;          // legend entry
+  std::vector<double> x, y;  // positive values (log axes); points in drawing order
 };
 
 struct PlotSpec {

@@ -17,7 +17,9 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-Change live_change(ChangeOp op) { return Change{std::move(op), "live change", {}}; }
+Change live_change(ChangeOp op) {
+  return Change{std::move(op), "live change", {}};
+}
 
 }  // namespace
 
@@ -48,10 +50,10 @@ LiveSession::LiveSession(std::unique_ptr<ImState> state, const ShootingOptions& 
       sun.by_position = false;
     }
     sun_ = sun;
-    controls_.push_back({LiveControlKind::sun_altitude, "", "sun altitude", sun.altitude_deg,
-                         0.0, 90.0, 2.0});
-    controls_.push_back({LiveControlKind::sun_azimuth, "", "sun azimuth", sun.azimuth_deg, 0.0,
-                         360.0, 10.0});
+    controls_.push_back(
+        {LiveControlKind::sun_altitude, "", "sun altitude", sun.altitude_deg, 0.0, 90.0, 2.0});
+    controls_.push_back(
+        {LiveControlKind::sun_azimuth, "", "sun azimuth", sun.azimuth_deg, 0.0, 360.0, 10.0});
   }
   base_rho_.resize(controls_.size());
   for (std::size_t l = 0; l < s.layer_count() && l < original_.layers.size(); ++l) {
@@ -59,15 +61,15 @@ LiveSession::LiveSession(std::unique_ptr<ImState> state, const ShootingOptions& 
     const std::string& name = original_.layers[l].name;
     if (record.natural != NaturalPart::none) continue;
     if (!record.luminaires.empty()) {
-      controls_.push_back({LiveControlKind::dimming, name, "dimming of " + name, 1.0, 0.05, 2.0,
-                           0.1});
+      controls_.push_back(
+          {LiveControlKind::dimming, name, "dimming of " + name, 1.0, 0.05, 2.0, 0.1});
       base_rho_.emplace_back();
     } else if (!record.surfaces.empty()) {
-      const std::vector<double>& rho = s.prepared().receivers()[static_cast<std::size_t>(record.surfaces[0])]
-                                           .reflectance;
+      const std::vector<double>& rho =
+          s.prepared().receivers()[static_cast<std::size_t>(record.surfaces[0])].reflectance;
       const double v = photometric_value(rho, s.prepared().photopic_weights());
-      controls_.push_back({LiveControlKind::reflectance, name, "reflectance of " + name, v, 0.0,
-                           0.95, 0.05});
+      controls_.push_back(
+          {LiveControlKind::reflectance, name, "reflectance of " + name, v, 0.0, 0.95, 0.05});
       base_rho_.push_back(rho);
       controls_.push_back({LiveControlKind::visible, name, name, 1.0, 0.0, 1.0, 1.0});
       base_rho_.emplace_back();
@@ -172,7 +174,8 @@ std::vector<Change> LiveSession::changes_for(int control, double from, double to
       if (state_->prepared().bands() == 1 || !(c.initial > 0.0)) {
         change.reflectance = {to};
       } else {  // keep the colour: every band scaled alike
-        for (const double b : base) change.reflectance.push_back(std::min(0.999, b * to / c.initial));
+        for (const double b : base)
+          change.reflectance.push_back(std::min(0.999, b * to / c.initial));
       }
       return {live_change(std::move(change))};
     }

@@ -21,8 +21,8 @@
 #include "solver/dynamic/change.hpp"
 #include "solver/results.hpp"
 #include "solver/scene/scene.hpp"
-#include "solver/shooting/shooting.hpp"
 #include "solver/shooting/im_state.hpp"
+#include "solver/shooting/shooting.hpp"
 
 namespace imrad {
 
@@ -49,7 +49,7 @@ struct LiveApplied {
   int control = -1;
   double value = 0.0;
   std::vector<Change> changes;  // what was passed to apply_change, in order
-  std::string error;                // empty when applied
+  std::string error;            // empty when applied
   double seconds = 0.0;
   int iterations = 0;
 };
@@ -75,8 +75,8 @@ class LiveSession {
   // A result newer than `generation` (taking it and updating `generation`), else nothing.
   // Start from 0: the first result (generation 1) is the state as solved.
   std::optional<MultiBlockResult> take_result(std::uint64_t& generation);
-  // "reflectance of walls 0.50 -> 0.40: propagating... iteration 12, residue 0.8 %" while a change runs; the last outcome (or an
-  // error) when idle.
+  // "reflectance of walls 0.50 -> 0.40: propagating... iteration 12, residue 0.8 %" while a change
+  // runs; the last outcome (or an error) when idle.
   std::string progress_text() const;
   bool busy() const;
   std::vector<LiveApplied> applied() const;
@@ -100,11 +100,11 @@ class LiveSession {
   ShootingOptions options_;
   Scene original_;  // the scene as solved: surfaces re-added by "shown again"
   std::vector<LiveControl> controls_;
-  std::vector<double> wanted_;   // main thread: latest requested value per control
-  std::vector<double> applied_;  // worker: value in the state per control
+  std::vector<double> wanted_;                 // main thread: latest requested value per control
+  std::vector<double> applied_;                // worker: value in the state per control
   std::vector<std::vector<double>> base_rho_;  // per control: the layer's bands as solved
-  std::optional<SunSpec> sun_;   // worker: the sun as it stands (explicit angles)
-  std::string current_label_;    // worker: the change running, for the progress text
+  std::optional<SunSpec> sun_;                 // worker: the sun as it stands (explicit angles)
+  std::string current_label_;                  // worker: the change running, for the progress text
 
   mutable std::mutex mutex_;
   std::condition_variable wake_, idle_;

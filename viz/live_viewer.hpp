@@ -3,8 +3,8 @@
 // controls for dynamic changes (docs/user/viewer.md, "Live changes"). No VTK types here.
 #include <memory>
 
-#include "solver/shooting/shooting.hpp"
 #include "solver/shooting/im_state.hpp"
+#include "solver/shooting/shooting.hpp"
 #include "viz/viewer.hpp"
 
 namespace imrad {

@@ -25,7 +25,8 @@ std::vector<fs::path> step_paths(const fs::path& pvd) {
 // The output folder a .vtm belongs to: its own folder, or the one above steps/.
 fs::path output_folder_of(const fs::path& vtm) {
   const fs::path dir = vtm.parent_path();
-  if (!is_file(OutputLayout(dir).interaction_meshes()) && dir.filename() == OutputLayout::kStepsFolder) {
+  if (!is_file(OutputLayout(dir).interaction_meshes()) &&
+      dir.filename() == OutputLayout::kStepsFolder) {
     return dir.parent_path();
   }
   return dir;

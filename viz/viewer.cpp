@@ -104,6 +104,8 @@ int run_viewer(const ViewOptions& options) {
   return 0;
 }
 
-std::optional<std::string> viewer_unavailable() { return viz::rendering_unavailable(); }
+std::optional<std::string> viewer_unavailable() {
+  return viz::rendering_unavailable();
+}
 
 }  // namespace imrad

@@ -27,9 +27,13 @@ std::uint64_t status_kib_field(const std::string& key) {
 
 }  // namespace
 
-std::uint64_t peak_rss_bytes() { return status_kib_field("VmHWM:"); }
+std::uint64_t peak_rss_bytes() {
+  return status_kib_field("VmHWM:");
+}
 
-std::uint64_t current_rss_bytes() { return status_kib_field("VmRSS:"); }
+std::uint64_t current_rss_bytes() {
+  return status_kib_field("VmRSS:");
+}
 
 bool reset_peak_rss() {
   malloc_trim(0);

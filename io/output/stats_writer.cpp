@@ -47,14 +47,13 @@ std::string stats_to_json(const Stats& stats) {
   j["illuminance_evaluations"] = stats.illuminance_evaluations;
   j["interaction_meshes"] = stats.interaction_meshes;
   j["links"] = stats.links;
-  j["memory_bytes"] = {
-      {"patches", m.patches},
-      {"samples", m.samples},
-      {"meshes", m.meshes},
-      {"links", m.links},
-      {"acceleration_structure", m.acceleration_structure},
-      {"sky_views", m.sky_views},
-      {"total", m.total()}};
+  j["memory_bytes"] = {{"patches", m.patches},
+                       {"samples", m.samples},
+                       {"meshes", m.meshes},
+                       {"links", m.links},
+                       {"acceleration_structure", m.acceleration_structure},
+                       {"sky_views", m.sky_views},
+                       {"total", m.total()}};
   j["peak_rss_bytes"] = stats.peak_rss_bytes;
   j["skipped"] = {{"culled_pairs", stats.skipped.culled_pairs},
                   {"unoccluded_pairs", stats.skipped.unoccluded_pairs},

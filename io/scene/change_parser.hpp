@@ -17,7 +17,7 @@ namespace imrad {
 // against `base_dir` (the scene file's folder, as for the scene's own changes). Throws
 // InputError.
 Change parse_change(const std::string& json_text, const std::string& source_name,
-                        const Scene& scene, const std::vector<std::string>& earlier,
-                        const std::filesystem::path& base_dir);
+                    const Scene& scene, const std::vector<std::string>& earlier,
+                    const std::filesystem::path& base_dir);
 
 }  // namespace imrad

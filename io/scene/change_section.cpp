@@ -49,7 +49,8 @@ class ChangeChecker {
     const std::string name = op.is_string() ? op.string() : std::string();
     if (name == "set_reflectance") {
       node.check_keys({"op", "layer", "value"});
-      change.op = SetReflectance{surface_layer(node), parse_reflectance(node.at("value"), scene_.band_count())};
+      change.op = SetReflectance{surface_layer(node),
+                                 parse_reflectance(node.at("value"), scene_.band_count())};
     } else if (name == "scale_flux") {
       node.check_keys({"op", "layer", "factor"});
       ScaleFlux scale{layer(node), "", 1.0};
@@ -206,8 +207,8 @@ std::vector<Change> parse_changes(const JsonRef& node, const LoadContext& contex
 namespace imrad {
 
 Change parse_change(const std::string& json_text, const std::string& source_name,
-                        const Scene& scene, const std::vector<std::string>& earlier,
-                        const std::filesystem::path& base_dir) {
+                    const Scene& scene, const std::vector<std::string>& earlier,
+                    const std::filesystem::path& base_dir) {
   const scene_io::LoadContext context{source_name, base_dir};
   scene_io::ChangeChecker checker(context, scene);
   checker.set_replaying(true);

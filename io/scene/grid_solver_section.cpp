@@ -59,7 +59,8 @@ SolverSettings parse_solver(const JsonRef& node) {
   for (const SolverSettingInfo& info : solver_setting_table()) {
     const auto value = node.find(info.key);
     if (!value) continue;
-    const Range range{info.range.lo, info.range.hi, info.range.lo_inclusive, info.range.hi_inclusive};
+    const Range range{info.range.lo, info.range.hi, info.range.lo_inclusive,
+                      info.range.hi_inclusive};
     std::visit(
         [&](auto member) {
           using T = std::decay_t<decltype(settings.*member)>;

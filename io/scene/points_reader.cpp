@@ -32,7 +32,8 @@ std::vector<PointWithNormal> read_points_csv(const std::filesystem::path& path) 
       try {
         std::size_t used = 0;
         v[i] = std::stod(fields[i], &used);
-        numeric = fields[i].find_first_not_of(" \t", used) == std::string::npos && std::isfinite(v[i]);
+        numeric =
+            fields[i].find_first_not_of(" \t", used) == std::string::npos && std::isfinite(v[i]);
       } catch (const std::exception&) {
         numeric = false;
       }
@@ -43,12 +44,14 @@ std::vector<PointWithNormal> read_points_csv(const std::filesystem::path& path) 
         continue;
       }
       throw InputError(name + ":" + std::to_string(line_number) +
-                       ": expected 6 comma-separated finite numbers x,y,z,nx,ny,nz, got '" + line + "'");
+                       ": expected 6 comma-separated finite numbers x,y,z,nx,ny,nz, got '" + line +
+                       "'");
     }
     first_content = false;
     const Vec3 normal(v[3], v[4], v[5]);
     if (normal.norm() < 1e-12)
-      throw InputError(name + ":" + std::to_string(line_number) + ": the normal (nx,ny,nz) is zero");
+      throw InputError(name + ":" + std::to_string(line_number) +
+                       ": the normal (nx,ny,nz) is zero");
     points.push_back(PointWithNormal{Vec3(v[0], v[1], v[2]), normal.normalized()});
   }
   if (points.empty()) throw InputError(name + ": no points (expected lines x,y,z,nx,ny,nz)");

@@ -103,6 +103,8 @@ SceneFile load_scene_file(const std::filesystem::path& scene_path) {
   return parse_scene_file(*text, scene_path.string(), scene_path.parent_path());
 }
 
-Scene load_scene(const std::filesystem::path& scene_path) { return load_scene_file(scene_path).scene; }
+Scene load_scene(const std::filesystem::path& scene_path) {
+  return load_scene_file(scene_path).scene;
+}
 
 }  // namespace imrad

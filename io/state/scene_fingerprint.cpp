@@ -102,11 +102,13 @@ std::optional<std::string> describe_difference(const SceneFingerprint& saved,
   if (saved.spectrum != now.spectrum) return std::string("the spectrum (bands) differs");
   if (saved.layers != now.layers) return std::string("the layers differ (names or order)");
   if (saved.materials.size() != now.materials.size())
-    return fmt::format("it has {} materials, the state {}", now.materials.size(), saved.materials.size());
+    return fmt::format("it has {} materials, the state {}", now.materials.size(),
+                       saved.materials.size());
   if (const long i = first_difference(saved.materials, now.materials); i >= 0)
     return fmt::format("material '{}' differs", scene.materials[static_cast<std::size_t>(i)].name);
   if (saved.surfaces.size() != now.surfaces.size())
-    return fmt::format("it has {} surfaces, the state {}", now.surfaces.size(), saved.surfaces.size());
+    return fmt::format("it has {} surfaces, the state {}", now.surfaces.size(),
+                       saved.surfaces.size());
   if (const long i = first_difference(saved.surfaces, now.surfaces); i >= 0)
     return fmt::format("surface {} differs (geometry, layer or material)",
                        scene.surfaces[static_cast<std::size_t>(i)].origin);

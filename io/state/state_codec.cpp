@@ -28,7 +28,8 @@ void store_le(unsigned char* out, U v) {
 template <typename U>
 U load_le(const unsigned char* in) {
   U v = 0;
-  for (std::size_t i = 0; i < sizeof(U); ++i) v = static_cast<U>(v | static_cast<U>(in[i]) << (8 * i));
+  for (std::size_t i = 0; i < sizeof(U); ++i)
+    v = static_cast<U>(v | static_cast<U>(in[i]) << (8 * i));
   return v;
 }
 
@@ -100,8 +101,12 @@ void StateWriter::u64(std::uint64_t v) {
   put(b, 8);
 }
 
-void StateWriter::f32(float v) { u32(std::bit_cast<std::uint32_t>(v)); }
-void StateWriter::f64(double v) { u64(std::bit_cast<std::uint64_t>(v)); }
+void StateWriter::f32(float v) {
+  u32(std::bit_cast<std::uint32_t>(v));
+}
+void StateWriter::f64(double v) {
+  u64(std::bit_cast<std::uint64_t>(v));
+}
 
 void StateWriter::vec3(const Vec3& v) {
   f64(v.x());
@@ -116,20 +121,26 @@ void StateWriter::text(const std::string& s) {
 
 void StateWriter::f64s(std::span<const double> v) {
   u64(v.size());
-  if constexpr (kLittleEndian) put(v.data(), v.size_bytes());
-  else for (double x : v) f64(x);
+  if constexpr (kLittleEndian)
+    put(v.data(), v.size_bytes());
+  else
+    for (double x : v) f64(x);
 }
 
 void StateWriter::f32s(std::span<const float> v) {
   u64(v.size());
-  if constexpr (kLittleEndian) put(v.data(), v.size_bytes());
-  else for (float x : v) f32(x);
+  if constexpr (kLittleEndian)
+    put(v.data(), v.size_bytes());
+  else
+    for (float x : v) f32(x);
 }
 
 void StateWriter::i32s(std::span<const std::int32_t> v) {
   u64(v.size());
-  if constexpr (kLittleEndian) put(v.data(), v.size_bytes());
-  else for (std::int32_t x : v) i32(x);
+  if constexpr (kLittleEndian)
+    put(v.data(), v.size_bytes());
+  else
+    for (std::int32_t x : v) i32(x);
 }
 
 void StateWriter::vec3s(std::span<const Vec3> v) {
@@ -155,11 +166,15 @@ std::uint64_t StateWriter::checksum() {
 
 StateReader::StateReader(std::istream& in, std::uint64_t payload_bytes, std::string file_name,
                          std::uint64_t payload_offset)
-    : in_(in), payload_(payload_bytes), file_(std::move(file_name)), offset_(payload_offset),
+    : in_(in),
+      payload_(payload_bytes),
+      file_(std::move(file_name)),
+      offset_(payload_offset),
       buffer_(kBufferBytes) {}
 
 void StateReader::corrupt(const std::string& what) const {
-  throw InputError(fmt::format("{}: corrupt state file at byte {}: {}", file_, offset_ + consumed_, what));
+  throw InputError(
+      fmt::format("{}: corrupt state file at byte {}: {}", file_, offset_ + consumed_, what));
 }
 
 void StateReader::refill() {
@@ -220,8 +235,12 @@ std::uint64_t StateReader::u64() {
   return load_le<std::uint64_t>(b);
 }
 
-float StateReader::f32() { return std::bit_cast<float>(u32()); }
-double StateReader::f64() { return std::bit_cast<double>(u64()); }
+float StateReader::f32() {
+  return std::bit_cast<float>(u32());
+}
+double StateReader::f64() {
+  return std::bit_cast<double>(u64());
+}
 
 Vec3 StateReader::vec3() {
   const double x = f64();
@@ -245,22 +264,28 @@ std::string StateReader::text() {
 
 std::vector<double> StateReader::f64s() {
   std::vector<double> v(count(8));
-  if constexpr (kLittleEndian) get(v.data(), v.size() * 8);
-  else for (double& x : v) x = f64();
+  if constexpr (kLittleEndian)
+    get(v.data(), v.size() * 8);
+  else
+    for (double& x : v) x = f64();
   return v;
 }
 
 std::vector<float> StateReader::f32s() {
   std::vector<float> v(count(4));
-  if constexpr (kLittleEndian) get(v.data(), v.size() * 4);
-  else for (float& x : v) x = f32();
+  if constexpr (kLittleEndian)
+    get(v.data(), v.size() * 4);
+  else
+    for (float& x : v) x = f32();
   return v;
 }
 
 std::vector<std::int32_t> StateReader::i32s() {
   std::vector<std::int32_t> v(count(4));
-  if constexpr (kLittleEndian) get(v.data(), v.size() * 4);
-  else for (std::int32_t& x : v) x = i32();
+  if constexpr (kLittleEndian)
+    get(v.data(), v.size() * 4);
+  else
+    for (std::int32_t& x : v) x = i32();
   return v;
 }
 
@@ -275,11 +300,13 @@ void StateReader::expect_tag(std::uint32_t expected, const char* section) {
 }
 
 void StateReader::finish(std::uint64_t expected_checksum) {
-  if (remaining() != 0) corrupt(fmt::format("{} bytes left over after the last section", remaining()));
+  if (remaining() != 0)
+    corrupt(fmt::format("{} bytes left over after the last section", remaining()));
   if (sum_.value() != expected_checksum)
-    throw InputError(fmt::format("{}: corrupt state file: checksum mismatch (the file was altered "
-                                 "or damaged after it was written)",
-                                 file_));
+    throw InputError(
+        fmt::format("{}: corrupt state file: checksum mismatch (the file was altered "
+                    "or damaged after it was written)",
+                    file_));
 }
 
 }  // namespace imrad::state_io

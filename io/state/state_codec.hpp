@@ -1,7 +1,7 @@
 #pragma once
-// io-private: the primitives of the state file (docs/maintainer/dynamic.md): little-endian fixed-width
-// integers, IEEE doubles and floats by their bits, strings and arrays with a u64 count, and a
-// 64-bit checksum of everything written. Whatever the host's byte order.
+// io-private: the primitives of the state file (docs/maintainer/dynamic.md): little-endian
+// fixed-width integers, IEEE doubles and floats by their bits, strings and arrays with a u64 count,
+// and a 64-bit checksum of everything written. Whatever the host's byte order.
 #include <cstdint>
 #include <iosfwd>
 #include <span>
@@ -102,9 +102,9 @@ class StateReader {
   std::istream& in_;
   std::uint64_t payload_;
   std::string file_;
-  std::uint64_t offset_;          // of the payload in the file, for messages
-  std::uint64_t consumed_ = 0;    // payload bytes handed out
-  std::uint64_t fetched_ = 0;     // payload bytes read from the stream
+  std::uint64_t offset_;        // of the payload in the file, for messages
+  std::uint64_t consumed_ = 0;  // payload bytes handed out
+  std::uint64_t fetched_ = 0;   // payload bytes read from the stream
   std::vector<unsigned char> buffer_;
   std::size_t begin_ = 0, end_ = 0;
   Checksum sum_;

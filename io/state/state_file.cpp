@@ -31,7 +31,8 @@ constexpr std::uint8_t kHasMesh = 1, kHasResidual = 2, kResidualIsMesh = 4;
 bool same_mesh(const InteractionMesh& a, const InteractionMesh& b) {
   if (a.band_count() != b.band_count() || a.normal() != b.normal() ||
       a.root_count() != b.root_count() || a.sample_points() != b.sample_points() ||
-      a.nodes().size() != b.nodes().size() || a.node_vertices().size() != b.node_vertices().size() ||
+      a.nodes().size() != b.nodes().size() ||
+      a.node_vertices().size() != b.node_vertices().size() ||
       a.positions().size() != b.positions().size() || a.values().size() != b.values().size())
     return false;
   for (std::size_t i = 0; i < a.nodes().size(); ++i) {
@@ -42,20 +43,26 @@ bool same_mesh(const InteractionMesh& a, const InteractionMesh& b) {
         std::memcmp(&x.flux_correction, &y.flux_correction, sizeof(float)) != 0)
       return false;
   }
-  const auto bytes_equal = [](auto p, auto q) { return std::memcmp(p.data(), q.data(), p.size_bytes()) == 0; };
+  const auto bytes_equal = [](auto p, auto q) {
+    return std::memcmp(p.data(), q.data(), p.size_bytes()) == 0;
+  };
   if (!bytes_equal(a.node_vertices(), b.node_vertices()) || !bytes_equal(a.values(), b.values()))
     return false;
   for (std::size_t i = 0; i < a.positions().size(); ++i)
-    if (std::memcmp(a.positions()[i].data(), b.positions()[i].data(), 3 * sizeof(double)) != 0) return false;
+    if (std::memcmp(a.positions()[i].data(), b.positions()[i].data(), 3 * sizeof(double)) != 0)
+      return false;
   return true;
 }
 
 // The scene as loaded from its file: the state's copy without what add and move appended.
 Scene scene_as_loaded(const ImState& state) {
   Scene scene = state.prepared().scene();
-  scene.surfaces.resize(scene.surfaces.size() - static_cast<std::size_t>(state.prepared().added_surface_count()));
-  scene.layers.resize(scene.layers.size() - static_cast<std::size_t>(state.prepared().added_layer_count()));
-  scene.materials.resize(scene.materials.size() - static_cast<std::size_t>(state.prepared().added_material_count()));
+  scene.surfaces.resize(scene.surfaces.size() -
+                        static_cast<std::size_t>(state.prepared().added_surface_count()));
+  scene.layers.resize(scene.layers.size() -
+                      static_cast<std::size_t>(state.prepared().added_layer_count()));
+  scene.materials.resize(scene.materials.size() -
+                         static_cast<std::size_t>(state.prepared().added_material_count()));
   return scene;
 }
 
@@ -121,9 +128,12 @@ void write_sky_views(StateWriter& w, const ImState& state) {
     std::vector<const SkyViewCache::Views::value_type*> v;
     for (const auto& entry : *views->views(s)) v.push_back(&entry);
     const auto coordinates = [](const SkyViewCache::Key& k) {
-      return std::array<double, 6>{k.point.x(), k.point.y(), k.point.z(), k.normal.x(), k.normal.y(), k.normal.z()};
+      return std::array<double, 6>{k.point.x(),  k.point.y(),  k.point.z(),
+                                   k.normal.x(), k.normal.y(), k.normal.z()};
     };
-    std::sort(v.begin(), v.end(), [&](const auto* a, const auto* b) { return coordinates(a->first) < coordinates(b->first); });
+    std::sort(v.begin(), v.end(), [&](const auto* a, const auto* b) {
+      return coordinates(a->first) < coordinates(b->first);
+    });
     w.i32(s);
     w.u64(v.size());
     for (const auto* entry : v) {
@@ -149,7 +159,8 @@ void read_sky_views(StateReader& in, ImState& state) {
   for (std::size_t i = 0; i < surfaces; ++i) {
     const int s = in.i32();
     if (s < 0 || static_cast<std::size_t>(s) >= state.prepared().receivers().size())
-      in.corrupt(fmt::format("sky views of surface {}, the state has {}", s, state.prepared().receivers().size()));
+      in.corrupt(fmt::format("sky views of surface {}, the state has {}", s,
+                             state.prepared().receivers().size()));
     SkyViewCache::Shard& shard = views.shard(s);
     const std::size_t n = in.count(56);
     for (std::size_t j = 0; j < n; ++j) {
@@ -197,7 +208,8 @@ void write_payload(StateWriter& w, const ImState& state, const ShootingOptions& 
 
   w.u32(tag("LAYR"));
   w.u64(state.layer_count());
-  for (std::size_t l = 0; l < state.layer_count(); ++l) state_io::write_layer(w, state.sources(static_cast<int>(l)), state.layer(static_cast<int>(l)));
+  for (std::size_t l = 0; l < state.layer_count(); ++l)
+    state_io::write_layer(w, state.sources(static_cast<int>(l)), state.layer(static_cast<int>(l)));
 
   w.u32(tag("SKY "));
   state_io::write_sky_spec(w, state.prepared().sky_spec());
@@ -207,7 +219,8 @@ void write_payload(StateWriter& w, const ImState& state, const ShootingOptions& 
   w.u32(tag("RESI"));
   w.u64(state.layer_count() * surfaces);
   for (std::size_t l = 0; l < state.layer_count(); ++l)
-    for (std::size_t s = 0; s < surfaces; ++s) w.f64(state.residue(static_cast<int>(l), static_cast<int>(s)));
+    for (std::size_t s = 0; s < surfaces; ++s)
+      w.f64(state.residue(static_cast<int>(l), static_cast<int>(s)));
 
   w.u32(tag("MESH"));
   for (std::size_t l = 0; l < state.layer_count(); ++l)
@@ -215,7 +228,8 @@ void write_payload(StateWriter& w, const ImState& state, const ShootingOptions& 
       const InteractionMesh* im = state.mesh(static_cast<int>(l), static_cast<int>(s));
       const InteractionMesh* rm = state.residual_mesh(static_cast<int>(l), static_cast<int>(s));
       const bool copy = im && rm && same_mesh(*im, *rm);
-      w.u8(static_cast<std::uint8_t>((im ? kHasMesh : 0) | (rm ? kHasResidual : 0) | (copy ? kResidualIsMesh : 0)));
+      w.u8(static_cast<std::uint8_t>((im ? kHasMesh : 0) | (rm ? kHasResidual : 0) |
+                                     (copy ? kResidualIsMesh : 0)));
       if (im) state_io::write_mesh(w, *im);
       if (rm && !copy) state_io::write_mesh(w, *rm);
     }
@@ -238,14 +252,16 @@ U header_field(const std::array<char, kHeaderBytes>& h, std::size_t at) {
 
 template <typename U>
 void put_field(std::array<char, kHeaderBytes>& h, std::size_t at, U v) {
-  for (std::size_t i = 0; i < sizeof(U); ++i) h[at + i] = static_cast<char>(static_cast<unsigned char>(v >> (8 * i)));
+  for (std::size_t i = 0; i < sizeof(U); ++i)
+    h[at + i] = static_cast<char>(static_cast<unsigned char>(v >> (8 * i)));
 }
 
 Scene load_scene_of_state(const std::string& file, const std::string& scene_path) {
   try {
     return load_scene(scene_path);
   } catch (const InputError& e) {
-    throw InputError(fmt::format("{}: cannot load the scene the state was solved for: {}", file, e.what()));
+    throw InputError(
+        fmt::format("{}: cannot load the scene the state was solved for: {}", file, e.what()));
   }
 }
 
@@ -259,10 +275,12 @@ void restore(StateReader& in, ImState& state, LoadedState& out) {
 
   in.expect_tag(tag("RECV"), "receivers");
   const int bands = in.i32();
-  if (bands != state.prepared().bands()) in.corrupt(fmt::format("{} bands, the scene computes {}", bands, state.prepared().bands()));
+  if (bands != state.prepared().bands())
+    in.corrupt(fmt::format("{} bands, the scene computes {}", bands, state.prepared().bands()));
   const std::size_t surfaces = in.count(17);
   if (surfaces != state.prepared().receivers().size())
-    in.corrupt(fmt::format("{} surfaces, the scene has {}", surfaces, state.prepared().receivers().size()));
+    in.corrupt(fmt::format("{} surfaces, the scene has {}", surfaces,
+                           state.prepared().receivers().size()));
   bool removed = false;
   for (std::size_t s = 0; s < surfaces; ++s) {
     ReceiverSurface& r = state.scene_for_change().receiver(static_cast<int>(s));
@@ -270,7 +288,8 @@ void restore(StateReader& in, ImState& state, LoadedState& out) {
     removed = removed || r.removed;
     r.reflectance = in.f64s();
     r.exitance_lm_m2 = in.f64s();
-    if (r.reflectance.size() != static_cast<std::size_t>(bands) || r.exitance_lm_m2.size() != static_cast<std::size_t>(bands))
+    if (r.reflectance.size() != static_cast<std::size_t>(bands) ||
+        r.exitance_lm_m2.size() != static_cast<std::size_t>(bands))
       in.corrupt(fmt::format("surface {} has values for the wrong number of bands", s));
   }
 
@@ -291,17 +310,21 @@ void restore(StateReader& in, ImState& state, LoadedState& out) {
   in.expect_tag(tag("RESI"), "residues");
   if (in.count(8) != layers * surfaces) in.corrupt("the residues do not match layers x surfaces");
   for (std::size_t l = 0; l < layers; ++l)
-    for (std::size_t s = 0; s < surfaces; ++s) state.set_residue(static_cast<int>(l), static_cast<int>(s), in.f64());
+    for (std::size_t s = 0; s < surfaces; ++s)
+      state.set_residue(static_cast<int>(l), static_cast<int>(s), in.f64());
 
   in.expect_tag(tag("MESH"), "meshes");
   for (std::size_t l = 0; l < layers; ++l)
     for (std::size_t s = 0; s < surfaces; ++s) {
       const std::uint8_t code = in.u8();
-      if (code > 7 || ((code & kResidualIsMesh) && code != 7)) in.corrupt(fmt::format("mesh flags {}", code));
+      if (code > 7 || ((code & kResidualIsMesh) && code != 7))
+        in.corrupt(fmt::format("mesh flags {}", code));
       const int li = static_cast<int>(l), si = static_cast<int>(s);
       if (code & kHasMesh) state.set_mesh(li, si, state_io::read_mesh(in, bands));
-      if (code & kResidualIsMesh) state.set_residual_mesh(li, si, std::make_unique<InteractionMesh>(*state.mesh(li, si)));
-      else if (code & kHasResidual) state.set_residual_mesh(li, si, state_io::read_mesh(in, bands));
+      if (code & kResidualIsMesh)
+        state.set_residual_mesh(li, si, std::make_unique<InteractionMesh>(*state.mesh(li, si)));
+      else if (code & kHasResidual)
+        state.set_residual_mesh(li, si, state_io::read_mesh(in, bands));
     }
 
   in.expect_tag(tag("SKYV"), "sky views");
@@ -317,7 +340,8 @@ void restore(StateReader& in, ImState& state, LoadedState& out) {
 void save_state(const std::filesystem::path& path, const ImState& state,
                 const ShootingOptions& options, const std::vector<std::string>& changes) {
   if (state.prepared().settings().method != "im")
-    throw InputError(fmt::format("{}: a state can be saved for method \"im\" only (interaction meshes)", path.string()));
+    throw InputError(fmt::format(
+        "{}: a state can be saved for method \"im\" only (interaction meshes)", path.string()));
   if (state.prepared().scene().source_path.empty())
     throw std::invalid_argument("save_state: the scene was not loaded from a file");
   write_atomically(path, [&](const std::filesystem::path& temp) {
@@ -351,13 +375,17 @@ LoadedState load_state(const std::filesystem::path& path, std::optional<int> thr
   in.read(header.data(), header.size());
   const auto got = static_cast<std::size_t>(in.gcount());
   if (got < kMagic.size() || std::memcmp(header.data(), kMagic.data(), kMagic.size()) != 0)
-    throw InputError(fmt::format("{}: not an imrad state file (written by imrad solve --save-state)", file));
-  if (got < kHeaderBytes) throw InputError(fmt::format("{}: truncated state file: {} bytes, the header alone has {}", file, got, kHeaderBytes));
+    throw InputError(
+        fmt::format("{}: not an imrad state file (written by imrad solve --save-state)", file));
+  if (got < kHeaderBytes)
+    throw InputError(fmt::format("{}: truncated state file: {} bytes, the header alone has {}",
+                                 file, got, kHeaderBytes));
   const auto version = header_field<std::uint32_t>(header, 8);
   if (version != kStateFormatVersion)
-    throw InputError(fmt::format("{}: state format version {} is not supported (this build reads version {}); "
-                                 "solve the scene again with this build",
-                                 file, version, kStateFormatVersion));
+    throw InputError(
+        fmt::format("{}: state format version {} is not supported (this build reads version {}); "
+                    "solve the scene again with this build",
+                    file, version, kStateFormatVersion));
   const auto payload = header_field<std::uint64_t>(header, 16);
   const auto checksum = header_field<std::uint64_t>(header, 24);
   if (file_bytes < kHeaderBytes + payload)
@@ -376,9 +404,11 @@ LoadedState load_state(const std::filesystem::path& path, std::optional<int> thr
   LoadedState out;
   out.file_bytes = file_bytes;
   out.scene = std::make_unique<Scene>(load_scene_of_state(file, scene_path));
-  if (const auto difference = state_io::describe_difference(saved, state_io::fingerprint(*out.scene), *out.scene))
-    throw InputError(fmt::format("{}: the scene changed since the state was saved: {}: {}; solve it again", file,
-                                 scene_path, *difference));
+  if (const auto difference =
+          state_io::describe_difference(saved, state_io::fingerprint(*out.scene), *out.scene))
+    throw InputError(
+        fmt::format("{}: the scene changed since the state was saved: {}: {}; solve it again", file,
+                    scene_path, *difference));
 
   reader.expect_tag(tag("SETT"), "settings");
   SolverSettings settings;

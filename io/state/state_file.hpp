@@ -17,7 +17,9 @@
 
 namespace imrad {
 
-inline constexpr std::uint32_t kStateFormatVersion = 7;  // 2: surfaces added by changes; 3: delta shots per change; 4: shaft re-shoots option; 5: sky views; 6: with blocked pieces; 7: layers' mesh scale
+inline constexpr std::uint32_t kStateFormatVersion =
+    7;  // 2: surfaces added by changes; 3: delta shots per change; 4: shaft re-shoots option; 5:
+        // sky views; 6: with blocked pieces; 7: layers' mesh scale
 
 // `changes` holds the JSON text of the changes applied so far, in order (Change::raw_json):
 // a later change is validated against the scene as they left it. `options` gives the shooting
@@ -27,16 +29,17 @@ void save_state(const std::filesystem::path& path, const ImState& state,
                 const ShootingOptions& options, const std::vector<std::string>& changes);
 
 struct LoadedState {
-  std::unique_ptr<Scene> scene;        // declared first: the state refers to it
+  std::unique_ptr<Scene> scene;  // declared first: the state refers to it
   std::unique_ptr<ImState> state;
-  ShootingOptions options;             // as saved, without callbacks
-  std::vector<std::string> changes;    // as saved
+  ShootingOptions options;           // as saved, without callbacks
+  std::vector<std::string> changes;  // as saved
   std::uint64_t file_bytes = 0;
 };
 
 // Throws InputError (one line, naming `path`): not a state file, a format version this build
 // does not read, a scene that changed since the state was saved (naming what differs), a
 // truncated or corrupt file. `threads` overrides the saved solver.threads.
-LoadedState load_state(const std::filesystem::path& path, std::optional<int> threads = std::nullopt);
+LoadedState load_state(const std::filesystem::path& path,
+                       std::optional<int> threads = std::nullopt);
 
 }  // namespace imrad

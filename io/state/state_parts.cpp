@@ -89,10 +89,14 @@ void write_settings(StateWriter& out, const SolverSettings& s, const ShootingOpt
     std::visit(
         [&](auto member) {
           using T = std::decay_t<decltype(s.*member)>;
-          if constexpr (std::is_same_v<T, std::string>) out.text(s.*member);
-          else if constexpr (std::is_same_v<T, double>) out.f64(s.*member);
-          else if constexpr (std::is_same_v<T, int>) out.i32(s.*member);
-          else out.u32(s.*member);
+          if constexpr (std::is_same_v<T, std::string>)
+            out.text(s.*member);
+          else if constexpr (std::is_same_v<T, double>)
+            out.f64(s.*member);
+          else if constexpr (std::is_same_v<T, int>)
+            out.i32(s.*member);
+          else
+            out.u32(s.*member);
         },
         info.member);
   }
@@ -110,10 +114,14 @@ void read_settings(StateReader& in, SolverSettings& s, ShootingOptions& o) {
     std::visit(
         [&](auto member) {
           using T = std::decay_t<decltype(s.*member)>;
-          if constexpr (std::is_same_v<T, std::string>) s.*member = in.text();
-          else if constexpr (std::is_same_v<T, double>) s.*member = in.f64();
-          else if constexpr (std::is_same_v<T, int>) s.*member = in.i32();
-          else s.*member = in.u32();
+          if constexpr (std::is_same_v<T, std::string>)
+            s.*member = in.text();
+          else if constexpr (std::is_same_v<T, double>)
+            s.*member = in.f64();
+          else if constexpr (std::is_same_v<T, int>)
+            s.*member = in.i32();
+          else
+            s.*member = in.u32();
         },
         info.member);
   }
@@ -129,8 +137,10 @@ void read_settings(StateReader& in, SolverSettings& s, ShootingOptions& o) {
     const double value = std::visit(
         [&](auto member) -> double {
           using T = std::decay_t<decltype(s.*member)>;
-          if constexpr (std::is_same_v<T, std::string>) return 0.0;
-          else return static_cast<double>(s.*member);
+          if constexpr (std::is_same_v<T, std::string>)
+            return 0.0;
+          else
+            return static_cast<double>(s.*member);
         },
         info.member);
     if (!info.range.contains(value) && !(info.is_integer() && value == 0.0))
@@ -202,7 +212,8 @@ void read_layer(StateReader& in, std::size_t surfaces, int bands, LayerSources& 
   layer = LayerRecord{};
   sources.surfaces = in.i32s();
   for (std::int32_t s : sources.surfaces)
-    if (s < 0 || static_cast<std::size_t>(s) >= surfaces) in.corrupt(fmt::format("surface index {}", s));
+    if (s < 0 || static_cast<std::size_t>(s) >= surfaces)
+      in.corrupt(fmt::format("surface index {}", s));
   const std::size_t luminaires = in.count(100);
   for (std::size_t k = 0; k < luminaires; ++k) {
     const Vec3 position = in.vec3();
@@ -212,10 +223,14 @@ void read_layer(StateReader& in, std::size_t surfaces, int bands, LayerSources& 
     const double max_candela = in.f64();
     const double max_lit_gamma_deg = in.f64();
     try {
-      LuminaireEmitter e{PointLuminaire{position, LuminaireFrame::from_axes(nadir, c0, c90),
-                                        IntensityDistribution::from_parts(std::move(data), flux_lm, max_candela),
-                                        max_lit_gamma_deg},
-                         {}, {}, {}, 0.0};
+      LuminaireEmitter e{
+          PointLuminaire{position, LuminaireFrame::from_axes(nadir, c0, c90),
+                         IntensityDistribution::from_parts(std::move(data), flux_lm, max_candela),
+                         max_lit_gamma_deg},
+          {},
+          {},
+          {},
+          0.0};
       sources.luminaires.push_back(std::move(e));
     } catch (const std::invalid_argument& error) {
       in.corrupt(fmt::format("luminaire {}: {}", k, error.what()));
@@ -264,7 +279,8 @@ void write_mesh(StateWriter& out, const InteractionMesh& mesh) {
 
 std::unique_ptr<InteractionMesh> read_mesh(StateReader& in, int bands) {
   const int band_count = in.i32();
-  if (band_count != bands) in.corrupt(fmt::format("a mesh of {} bands in a state of {}", band_count, bands));
+  if (band_count != bands)
+    in.corrupt(fmt::format("a mesh of {} bands in a state of {}", band_count, bands));
   const Vec3 normal = in.vec3();
   const std::uint64_t roots = in.u64();
   const std::uint64_t sample_points = in.u64();
@@ -289,10 +305,11 @@ std::unique_ptr<InteractionMesh> read_mesh(StateReader& in, int bands) {
   for (std::size_t i = 0; i < nodes.size(); ++i) {
     const InteractionMesh::Node& n = nodes[i];
     const bool children_ok =
-        n.first_child == -1 ||
-        (n.first_child > static_cast<std::int32_t>(i) && static_cast<std::size_t>(n.first_child) + 1 < nodes.size());
+        n.first_child == -1 || (n.first_child > static_cast<std::int32_t>(i) &&
+                                static_cast<std::size_t>(n.first_child) + 1 < nodes.size());
     if (!children_ok || n.vertex_offset < 0 || n.vertex_count < 3 ||
-        static_cast<std::size_t>(n.vertex_offset) + n.vertex_count > node_vertices.size() || n.root >= roots)
+        static_cast<std::size_t>(n.vertex_offset) + n.vertex_count > node_vertices.size() ||
+        n.root >= roots)
       in.corrupt(fmt::format("mesh node {} is inconsistent", i));
   }
   for (std::int32_t v : node_vertices)
@@ -319,7 +336,9 @@ void write_stats(StateWriter& out, const Stats& s) {
                           s.illuminance_evaluations, s.interaction_meshes, s.links})
     out.u64(v);
   const MemoryBytes& m = s.memory_bytes;
-  for (std::uint64_t v : {m.patches, m.samples, m.meshes, m.links, m.acceleration_structure, m.sky_views}) out.u64(v);
+  for (std::uint64_t v :
+       {m.patches, m.samples, m.meshes, m.links, m.acceleration_structure, m.sky_views})
+    out.u64(v);
   out.u64(s.peak_rss_bytes);
   const SkippedWork& k = s.skipped;
   for (std::uint64_t v : {k.culled_pairs, k.unoccluded_pairs, k.receivers_facing_away,
@@ -358,7 +377,8 @@ Stats read_stats(StateReader& in) {
                            &s.illuminance_evaluations, &s.interaction_meshes, &s.links})
     *v = in.u64();
   MemoryBytes& m = s.memory_bytes;
-  for (std::uint64_t* v : {&m.patches, &m.samples, &m.meshes, &m.links, &m.acceleration_structure, &m.sky_views})
+  for (std::uint64_t* v :
+       {&m.patches, &m.samples, &m.meshes, &m.links, &m.acceleration_structure, &m.sky_views})
     *v = in.u64();
   s.peak_rss_bytes = in.u64();
   SkippedWork& k = s.skipped;

@@ -1,7 +1,7 @@
 #pragma once
-// io-private: the parts of a solver state as the state file holds them (docs/maintainer/dynamic.md).
-// Readers check what they read against the state being restored and call in.corrupt() on
-// anything inconsistent, so a damaged file never reaches the solver.
+// io-private: the parts of a solver state as the state file holds them
+// (docs/maintainer/dynamic.md). Readers check what they read against the state being restored and
+// call in.corrupt() on anything inconsistent, so a damaged file never reaches the solver.
 #include <memory>
 
 #include "io/state/state_codec.hpp"

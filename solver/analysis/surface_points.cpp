@@ -33,7 +33,8 @@ bool on_contact_face(const PreparedScene& prepared, const ReceiverSurface& self,
   for (const ReceiverSurface& r : prepared.receivers()) {
     if (&r == &self || !r.active() || r.normal.dot(self.normal) > -0.999999) continue;
     for (const Polygon& piece : r.pieces)
-      if (std::abs((p - piece[0]).dot(r.normal)) < 1e-6 && inside_margin(piece, r.normal, p) > 0.0) return true;
+      if (std::abs((p - piece[0]).dot(r.normal)) < 1e-6 && inside_margin(piece, r.normal, p) > 0.0)
+        return true;
   }
   return false;
 }
@@ -68,11 +69,14 @@ std::vector<SurfacePoint> surface_points(const PreparedScene& prepared, int targ
       for (double a = u0 + 0.5 * spacing_m; a < u1; a += spacing_m)
         for (double b = v0 + 0.5 * spacing_m; b < v1; b += spacing_m) {
           const Vec3 p = a * u + b * v + plane * r.normal;
-          if (inside_margin(piece, r.normal, p) < 0.05 * spacing_m || on_contact_face(prepared, r, p)) continue;
+          if (inside_margin(piece, r.normal, p) < 0.05 * spacing_m ||
+              on_contact_face(prepared, r, p))
+            continue;
           out.push_back(SurfacePoint{ProbePoint{p, r.normal}, r.surface_id});
         }
       const Vec3 centroid = polygon_centroid(piece);
-      if (out.size() == before && polygon_area(piece) > 0.0 && !on_contact_face(prepared, r, centroid))
+      if (out.size() == before && polygon_area(piece) > 0.0 &&
+          !on_contact_face(prepared, r, centroid))
         out.push_back(SurfacePoint{ProbePoint{centroid, r.normal}, r.surface_id});  // small piece
     }
   }
@@ -119,7 +123,8 @@ std::vector<double> result_values_at(const MultiBlockResult& result,
       const auto first = static_cast<std::size_t>(b.cell_offsets[ref.cell]);
       const auto last = static_cast<std::size_t>(b.cell_offsets[ref.cell + 1]);
       Polygon poly;
-      for (std::size_t k = first; k < last; ++k) poly.push_back(b.points[static_cast<std::size_t>(b.connectivity[k])]);
+      for (std::size_t k = first; k < last; ++k)
+        poly.push_back(b.points[static_cast<std::size_t>(b.connectivity[k])]);
       const double margin = inside_margin(poly, n, p);
       if (margin < -1e-9 || margin <= best_margin) continue;
       best_margin = margin;

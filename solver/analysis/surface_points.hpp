@@ -4,8 +4,8 @@
 // ParaView, kept off the edges where neighbouring surfaces meet.
 #include <vector>
 
-#include "solver/results/results_builder.hpp"
 #include "solver/prepared/prepared_scene.hpp"
+#include "solver/results/results_builder.hpp"
 
 namespace imrad {
 

@@ -39,7 +39,7 @@ struct SetSpectrum {
 };
 struct SetPhotometry {
   std::string luminaire;
-  std::string source;                        // the file as given, for messages
+  std::string source;                         // the file as given, for messages
   std::optional<PhotometricData> photometry;  // absent when only replayed for names
 };
 struct Aim {
@@ -71,14 +71,14 @@ struct MoveLayer {
   Vec3 rotate_deg = Vec3::Zero();
 };
 
-using ChangeOp = std::variant<SetReflectance, ScaleFlux, SetSpectrum, SetPhotometry, Aim,
-                              SetLumens, SetSun, SetSky, RemoveLayer, AddSurfaces, MoveLayer>;
+using ChangeOp = std::variant<SetReflectance, ScaleFlux, SetSpectrum, SetPhotometry, Aim, SetLumens,
+                              SetSun, SetSky, RemoveLayer, AddSurfaces, MoveLayer>;
 
 struct Change {
   Change() = default;
   // An op alone is a change with no JSON behind it (live changes, tests).
   template <class Op>
-    requires std::is_constructible_v<ChangeOp, Op&&>
+  requires std::is_constructible_v<ChangeOp, Op&&>
   // NOLINTNEXTLINE(google-explicit-constructor)
   Change(Op&& change_op, std::string path = {}, std::string json = {})
       : op(std::forward<Op>(change_op)), json_path(std::move(path)), raw_json(std::move(json)) {}

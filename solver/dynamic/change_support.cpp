@@ -26,7 +26,8 @@ int scale_layer_meshes(ImState& state, int l, const std::vector<double>& factors
 
 int count_meshes(const ImState& state, int l) {
   int n = 0;
-  for (const ReceiverSurface& r : state.prepared().receivers()) n += state.mesh(l, r.surface_id) ? 1 : 0;
+  for (const ReceiverSurface& r : state.prepared().receivers())
+    n += state.mesh(l, r.surface_id) ? 1 : 0;
   return n;
 }
 
@@ -61,7 +62,8 @@ bool has_portal(const ImState& state, std::span<const int> surfaces) {
 // (`changes`, reshoot_difference); natural light, whose sky views are kept per point,
 // recomputes the patches in a shaft (reshoot_receivers). Returns the meshes corrected.
 int reshoot_around(ImState& state, int l, std::span<const Box3> object, std::span<const int> added,
-                   std::span<const ObjectChange> changes, bool portals_change, const ShootingOptions& options) {
+                   std::span<const ObjectChange> changes, bool portals_change,
+                   const ShootingOptions& options) {
   if (!options.shaft_reshoots) return reshoot(state, l);
   // An opening that comes or goes changes where daylight gets in at all (the culling of
   // receivers that see no opening); a layer with sources not shot yet (a luminous surface
@@ -74,10 +76,12 @@ int reshoot_around(ImState& state, int l, std::span<const Box3> object, std::spa
   const ShadowShafts shafts(state, l, object);
   std::vector<char> flagged = shafts.receivers();
   std::vector<const InteractionMesh*> before;
-  for (const ReceiverSurface& r : state.prepared().receivers()) before.push_back(state.mesh(l, r.surface_id));
+  for (const ReceiverSurface& r : state.prepared().receivers())
+    before.push_back(state.mesh(l, r.surface_id));
   std::vector<char> whole(flagged.size(), 0);
   for (int s : added) flagged[static_cast<std::size_t>(s)] = whole[static_cast<std::size_t>(s)] = 1;
-  if (options.differential_reshoots && state.sources(l).natural == NaturalPart::none && !changes.empty()) {
+  if (options.differential_reshoots && state.sources(l).natural == NaturalPart::none &&
+      !changes.empty()) {
     reshoot_difference(state, l, flagged, changes, whole);
   } else {
     // Within a flagged receiver, only the patches in a shaft are recomputed.
@@ -94,7 +98,8 @@ int reshoot_around(ImState& state, int l, std::span<const Box3> object, std::spa
 }
 
 // The active surfaces' pieces, those of `surfaces` alone (`only`) or all but them.
-std::vector<Polygon> blocker_pieces(const ImState& state, std::span<const int> surfaces, bool only) {
+std::vector<Polygon> blocker_pieces(const ImState& state, std::span<const int> surfaces,
+                                    bool only) {
   std::vector<char> listed(state.prepared().receivers().size(), 0);
   for (int s : surfaces) listed[static_cast<std::size_t>(s)] = 1;
   std::vector<Polygon> out;
@@ -129,7 +134,8 @@ void refresh_sky_views(ImState& state, std::span<const Box3> object, bool portal
   tbb::parallel_for(std::size_t{0}, receivers.size(), [&](std::size_t i) {
     if (!receivers[i].active()) return;
     SkyCounters counters;
-    views->for_each(receivers[i].surface_id, [&](const SkyViewCache::Key& key, std::vector<SkyViewPiece>& pieces) {
+    views->for_each(receivers[i].surface_id, [&](const SkyViewCache::Key& key,
+                                                 std::vector<SkyViewPiece>& pieces) {
       if (shafts.may_change(Box3(key.point, key.point)))
         retrace_sky_view(key.point, state.prepared().rays(), sampling, pieces, counters, object);
     });
@@ -164,7 +170,8 @@ std::vector<int> surfaces_with_open_backs(const ImState& state, std::span<const 
     }
     std::vector<std::uint8_t> blocked(rays.size(), 0);
     object.occluded(rays, blocked);
-    if (std::any_of(blocked.begin(), blocked.end(), [](std::uint8_t b) { return b == 0; })) out.push_back(s);
+    if (std::any_of(blocked.begin(), blocked.end(), [](std::uint8_t b) { return b == 0; }))
+      out.push_back(s);
   }
   return out;
 }

@@ -27,7 +27,8 @@ bool has_portal(const ImState& state, std::span<const int> surfaces);
 // A geometry change's correction for layer l (§3.3); see the definition. Returns the meshes
 // corrected.
 int reshoot_around(ImState& state, int l, std::span<const Box3> object, std::span<const int> added,
-                   std::span<const ObjectChange> changes, bool portals_change, const ShootingOptions& options);
+                   std::span<const ObjectChange> changes, bool portals_change,
+                   const ShootingOptions& options);
 // The active surfaces' pieces, those of `surfaces` alone (`only`) or all but them.
 std::vector<Polygon> blocker_pieces(const ImState& state, std::span<const int> surfaces, bool only);
 // Brings the kept sky views up to a change of geometry (see the definition).

@@ -57,7 +57,8 @@ void scale_sources(ImState& state, const std::string& layer_name, const std::str
     }
   }
   if (l >= 0) {
-    out.meshes_scaled = scale_layer_meshes(state, l, std::vector<double>(static_cast<std::size_t>(nb), factor));
+    out.meshes_scaled =
+        scale_layer_meshes(state, l, std::vector<double>(static_cast<std::size_t>(nb), factor));
     state.layer(l).sent_flux_lm *= factor;
     state.layer(l).scale_received(factor);
     refresh_residues(state, l, -1);  // only IM(L,·) changed

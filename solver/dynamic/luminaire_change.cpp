@@ -27,13 +27,17 @@ void correct(ImState& state, const SetSpectrum& op, const ShootingOptions&, Chan
     bool grey = true;
     for (double v : op.band_factors) grey = grey && std::abs(v - op.band_factors.front()) < 1e-12;
     if (!grey)
-      throw std::invalid_argument("set_spectrum to a coloured spectrum in a scene solved grey (one band): solve the changed scene from scratch");
+      throw std::invalid_argument(
+          "set_spectrum to a coloured spectrum in a scene solved grey (one band): solve the "
+          "changed scene from scratch");
   } else {
     if (op.band_factors.size() != static_cast<std::size_t>(nb))
       throw std::invalid_argument("set_spectrum: " + std::to_string(nb) + " band values expected");
     for (std::size_t b = 0; b < factors.size(); ++b) {
-      if (e.band_factors.at(b) > 0.0) factors[b] = op.band_factors[b] / e.band_factors[b];
-      else scalable = scalable && op.band_factors[b] == 0.0;  // a band it had no light in
+      if (e.band_factors.at(b) > 0.0)
+        factors[b] = op.band_factors[b] / e.band_factors[b];
+      else
+        scalable = scalable && op.band_factors[b] == 0.0;  // a band it had no light in
     }
     e.band_factors = op.band_factors;
   }

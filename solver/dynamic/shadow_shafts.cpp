@@ -27,11 +27,12 @@ Box3 grown(Box3 b, double margin_m) {
 
 std::vector<Box3> surface_boxes(const ImState& state, std::span<const int> surfaces) {
   // Rays start and stop a few offsets off surfaces; a millionth of the scene covers roundoff.
-  const double margin_m = 10.0 * state.prepared().visibility().ray_epsilon_m + 1e-6 * state.prepared().scene_diameter_m();
+  const double margin_m = 10.0 * state.prepared().visibility().ray_epsilon_m +
+                          1e-6 * state.prepared().scene_diameter_m();
   std::vector<Box3> out;
   for (int s : surfaces)
-    out.push_back(
-        grown(pieces_box(state.prepared().receivers()[static_cast<std::size_t>(s)].pieces), margin_m));
+    out.push_back(grown(
+        pieces_box(state.prepared().receivers()[static_cast<std::size_t>(s)].pieces), margin_m));
   return out;
 }
 
@@ -44,10 +45,11 @@ ShadowShafts::ShadowShafts(const ImState& state, int l, std::span<const Box3> ob
   for (int s : layer.surfaces)
     if (receivers[static_cast<std::size_t>(s)].active())
       emitters_.push_back(pieces_box(receivers[static_cast<std::size_t>(s)].pieces));
-  for (const PortalOpening& p : state.prepared().portals()) openings_.push_back(pieces_box({p.polygon}));
+  for (const PortalOpening& p : state.prepared().portals())
+    openings_.push_back(pieces_box({p.polygon}));
   sky_ = layer.natural == NaturalPart::sky && state.prepared().sky() != nullptr;
-  sun_ =
-      layer.natural == NaturalPart::sun && state.prepared().sky() != nullptr && state.prepared().sky()->has_sun();
+  sun_ = layer.natural == NaturalPart::sun && state.prepared().sky() != nullptr &&
+         state.prepared().sky()->has_sun();
   if (sun_) sun_direction_ = state.prepared().sky()->sun_direction();
   // Rays to the solar disc's rim leave the beam's axis by its angular radius (with margin),
   // by at most that times the farthest a receiver and the object lie apart (the scene as it
@@ -64,9 +66,9 @@ ShadowShafts::ShadowShafts(const ImState& state, int l, std::span<const Box3> ob
   // Shadow rays start at vertices moved inside their patch by the vertex inset, off the
   // surface by the ray offset: up to both outside a patch's box (beyond an opening, a shift
   // of the start grows with distance, so the receiver's box is grown, not the object's).
-  receiver_margin_m_ =
-      2.0 * (state.prepared().refinement(1.0).vertex_inset_m + state.prepared().visibility().ray_epsilon_m) +
-      1e-6 * state.prepared().scene_diameter_m();
+  receiver_margin_m_ = 2.0 * (state.prepared().refinement(1.0).vertex_inset_m +
+                              state.prepared().visibility().ray_epsilon_m) +
+                       1e-6 * state.prepared().scene_diameter_m();
 }
 
 bool ShadowShafts::may_change(const Box3& patch_box) const {

@@ -32,7 +32,7 @@ class ShadowShafts {
   const ImState& state_;
   std::vector<Box3> object_, object_for_sun_;
   Box3 object_hull_, object_for_sun_hull_;  // bounds of the boxes: one test rules most out
-  std::vector<Box3> emitters_;  // luminaires and surfaces: light along segments
+  std::vector<Box3> emitters_;              // luminaires and surfaces: light along segments
   std::vector<Box3> openings_;  // daylight: rays through the openings, beyond them to the sky
   bool sky_ = false, sun_ = false;
   Vec3 sun_direction_ = Vec3::UnitZ();

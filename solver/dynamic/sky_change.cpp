@@ -14,17 +14,21 @@ namespace {
 void relight_natural(ImState& state, const SkySpec& spec, ChangeStats& out) {
   std::vector<int> natural;
   for (std::size_t l = 0; l < state.layer_count(); ++l)
-    if (state.sources(static_cast<int>(l)).natural != NaturalPart::none) natural.push_back(static_cast<int>(l));
+    if (state.sources(static_cast<int>(l)).natural != NaturalPart::none)
+      natural.push_back(static_cast<int>(l));
   state.set_sky(spec);
   for (std::size_t l = 0; l < state.layer_count(); ++l)
     if (state.sources(static_cast<int>(l)).natural != NaturalPart::none &&
         std::find(natural.begin(), natural.end(), static_cast<int>(l)) == natural.end())
       natural.push_back(static_cast<int>(l));
   for (int l : natural) {
-    for (const ReceiverSurface& r : state.prepared().receivers()) state.set_mesh(l, r.surface_id, nullptr);
+    for (const ReceiverSurface& r : state.prepared().receivers())
+      state.set_mesh(l, r.surface_id, nullptr);
     // A shot updates res(l,·); a layer the new sky no longer has keeps no meshes.
-    if (state.sources(l).natural != NaturalPart::none) out.meshes_recomputed += change_support::reshoot(state, l);
-    else refresh_residues(state, l, -1);
+    if (state.sources(l).natural != NaturalPart::none)
+      out.meshes_recomputed += change_support::reshoot(state, l);
+    else
+      refresh_residues(state, l, -1);
   }
 }
 

@@ -12,7 +12,9 @@ Vec3 newell_vector(const Polygon& polygon) {
   return n;
 }
 
-double polygon_area(const Polygon& polygon) { return 0.5 * newell_vector(polygon).norm(); }
+double polygon_area(const Polygon& polygon) {
+  return 0.5 * newell_vector(polygon).norm();
+}
 
 Vec3 polygon_normal(const Polygon& polygon) {
   const Vec3 n = newell_vector(polygon);

@@ -56,7 +56,8 @@ std::vector<Box3> merge_boxes(std::vector<Box3> boxes, double tolerance) {
     for (std::size_t i = 0; i < boxes.size() && !merged; ++i)
       for (std::size_t j = i + 1; j < boxes.size() && !merged; ++j) {
         const Box3 u = boxes[i].merged(boxes[j]);
-        if (surface_area(u) <= (1.0 + tolerance) * (surface_area(boxes[i]) + surface_area(boxes[j]))) {
+        if (surface_area(u) <=
+            (1.0 + tolerance) * (surface_area(boxes[i]) + surface_area(boxes[j]))) {
           boxes[i] = u;
           boxes.erase(boxes.begin() + static_cast<std::ptrdiff_t>(j));
           merged = true;
@@ -66,7 +67,8 @@ std::vector<Box3> merge_boxes(std::vector<Box3> boxes, double tolerance) {
   return boxes;
 }
 
-bool segment_meets_box(const Vec3& origin, const Vec3& direction, double t_near, double t_far, const Box3& box) {
+bool segment_meets_box(const Vec3& origin, const Vec3& direction, double t_near, double t_far,
+                       const Box3& box) {
   if (box.isEmpty()) return false;
   double t0 = t_near, t1 = t_far;
   for (int a = 0; a < 3; ++a) {
@@ -88,10 +90,12 @@ BoxSet::BoxSet(std::vector<Box3> boxes) : boxes_(std::move(boxes)) {
   for (const Box3& b : boxes_) hull_.extend(b);
 }
 
-bool BoxSet::segment_meets(const Vec3& origin, const Vec3& direction, double t_near, double t_far) const {
+bool BoxSet::segment_meets(const Vec3& origin, const Vec3& direction, double t_near,
+                           double t_far) const {
   if (!segment_meets_box(origin, direction, t_near, t_far, hull_)) return false;
-  return std::any_of(boxes_.begin(), boxes_.end(),
-                     [&](const Box3& b) { return segment_meets_box(origin, direction, t_near, t_far, b); });
+  return std::any_of(boxes_.begin(), boxes_.end(), [&](const Box3& b) {
+    return segment_meets_box(origin, direction, t_near, t_far, b);
+  });
 }
 
 bool BoxSet::segments_between_meet(const Box3& a, const Box3& b) const {

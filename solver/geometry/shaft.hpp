@@ -32,7 +32,8 @@ std::vector<Box3> merge_boxes(std::vector<Box3> boxes, double tolerance = 0.05);
 
 // Whether the open segment origin + t·direction, t in (t_near, t_far), meets `box` (the
 // slabs' intervals of t intersected; t_far may be infinite).
-bool segment_meets_box(const Vec3& origin, const Vec3& direction, double t_near, double t_far, const Box3& box);
+bool segment_meets_box(const Vec3& origin, const Vec3& direction, double t_near, double t_far,
+                       const Box3& box);
 
 // Boxes tested as one: their hull first (a segment that misses it misses them all), then each.
 class BoxSet {

@@ -51,8 +51,8 @@ std::int32_t HrHierarchy::subdivide(std::int32_t n, const Vec3& normal) {
   grow();
   // Children start from the parent's radiosity (HSA: the push of a new level).
   for (std::int32_t c : {first, first + 1})
-    for (int b = 0; b < bands_; ++b) radiosity(c)[static_cast<std::size_t>(b)] =
-        radiosity(n)[static_cast<std::size_t>(b)];
+    for (int b = 0; b < bands_; ++b)
+      radiosity(c)[static_cast<std::size_t>(b)] = radiosity(n)[static_cast<std::size_t>(b)];
   return first;
 }
 

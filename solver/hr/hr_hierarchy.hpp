@@ -53,7 +53,9 @@ class HrHierarchy {
     return std::span(values.data() + static_cast<std::size_t>(n) * static_cast<std::size_t>(bands),
                      static_cast<std::size_t>(bands));
   }
-  std::span<double> band_span(std::vector<double>& v, std::int32_t n) { return band_span(v, n, bands_); }
+  std::span<double> band_span(std::vector<double>& v, std::int32_t n) {
+    return band_span(v, n, bands_);
+  }
   std::span<const double> band_span(const std::vector<double>& v, std::int32_t n) const {
     return band_span(v, n, bands_);
   }

@@ -19,7 +19,9 @@ std::vector<Vec3> sample_points(const Polygon& polygon) {
 }
 }  // namespace
 
-std::vector<Vec3> hr_sample_points(const HrNode& node) { return sample_points(node.polygon); }
+std::vector<Vec3> hr_sample_points(const HrNode& node) {
+  return sample_points(node.polygon);
+}
 
 WeightedPoints hr_source_sample_points(const HrNode& node, double spacing_m) {
   WeightedPoints out;
@@ -56,8 +58,7 @@ WeightedPoints hr_source_sample_points(const HrNode& node, double spacing_m) {
 
 void evaluate_surface_link(const HrNode& receiver, const Vec3& receiver_normal,
                            const HrNode& source, const Vec3& source_normal, const RayCaster& rays,
-                           double ray_epsilon_m, int visibility_rays,
-                           HrLink& link) {
+                           double ray_epsilon_m, int visibility_rays, HrLink& link) {
   link.form_factor = 0.0f;
   link.visibility = 0.0f;
   // Light leaves the source's front and arrives on the receiver's front (HSA: pairs facing
@@ -68,7 +69,9 @@ void evaluate_surface_link(const HrNode& receiver, const Vec3& receiver_normal,
   const Polygon receiver_front = clip_by_plane(receiver.polygon, source.centroid, source_normal);
   if (source_front.size() < 3 || receiver_front.size() < 3) return;
   if (!(polygon_area(source_front) > 0.0) || !(polygon_area(receiver_front) > 0.0)) return;
-  const auto in_front_of_source = [&](const Vec3& x) { return (x - source.centroid).dot(source_normal) > 0.0; };
+  const auto in_front_of_source = [&](const Vec3& x) {
+    return (x - source.centroid).dot(source_normal) > 0.0;
+  };
   // F_qp as the mean of Lambert's point-to-polygon factor over the receiver (HSA's F is the
   // receiver-area average): the centroid rule on the receiver's centroid-fan triangles, exact
   // for a linear integrand, where one value at the centroid is 5% low for two unit squares

@@ -32,17 +32,17 @@ struct HrSourceLink {
 
 // How links are judged (HSA's "oracle").
 enum class HrCriterion {
-  bf,          // surface links: B_p · F_qp > ε · E_ref (HSA 1991); point sources: spread > ε E_ref
+  bf,  // surface links: B_p · F_qp > ε · E_ref (HSA 1991); point sources: spread > ε E_ref
   illuminance  // every link: the irradiance it carries varies over the receiver by > ε · E_ref
 };
 
 struct HrSettings {
   HrCriterion criterion = HrCriterion::bf;
-  double epsilon = 0.01;             // relative to E_ref (the scene's mean source illuminance)
-  double min_area_m2 = 0.01;         // nodes smaller than this are not split (A_ε; see hr_settings_from)
+  double epsilon = 0.01;      // relative to E_ref (the scene's mean source illuminance)
+  double min_area_m2 = 0.01;  // nodes smaller than this are not split (A_ε; see hr_settings_from)
   int max_depth = 30;
-  int visibility_rays = 4;           // shadow rays per surface link
-  double convergence = 0.01;         // Σ A |ΔB| / Φ_sources of one gather sweep
+  int visibility_rays = 4;    // shadow rays per surface link
+  double convergence = 0.01;  // Σ A |ΔB| / Φ_sources of one gather sweep
   int max_sweeps = 500;
   int max_refinement_passes = 8;
 };
@@ -53,8 +53,9 @@ std::vector<Vec3> hr_sample_points(const HrNode& node);
 
 // Sample points of a node for a source link, with area weights summing to 1: the centroids of
 // an m × m split of each centroid-fan triangle, m chosen so sub-triangles are at most
-// `spacing_m` across (1..4), and the vertices pulled 5% in with weight 0. Sources through openings (the sun on a wall) light part of a
-// large patch; five points can all miss the lit part, a stratified set finds it.
+// `spacing_m` across (1..4), and the vertices pulled 5% in with weight 0. Sources through openings
+// (the sun on a wall) light part of a large patch; five points can all miss the lit part, a
+// stratified set finds it.
 struct WeightedPoints {
   std::vector<Vec3> points;
   std::vector<double> weights;
@@ -65,7 +66,6 @@ WeightedPoints hr_source_sample_points(const HrNode& node, double spacing_m);
 // of a link from `source` to `receiver`; F = 0 when they do not face each other.
 void evaluate_surface_link(const HrNode& receiver, const Vec3& receiver_normal,
                            const HrNode& source, const Vec3& source_normal, const RayCaster& rays,
-                           double ray_epsilon_m, int visibility_rays,
-                           HrLink& link);
+                           double ray_epsilon_m, int visibility_rays, HrLink& link);
 
 }  // namespace imrad

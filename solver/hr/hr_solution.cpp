@@ -63,12 +63,14 @@ std::vector<double> HrSolution::layer_direct_irradiance(int layer) const {
   for (const HrSourceLink& link : data_.source_links)
     if (link.layer == layer)
       for (std::size_t i = 0; i < nb; ++i)
-        e[static_cast<std::size_t>(link.receiver) * nb + i] += static_cast<double>(link.irradiance[i]);
+        e[static_cast<std::size_t>(link.receiver) * nb + i] +=
+            static_cast<double>(link.irradiance[i]);
   // Push: children always come after their parent in the node array.
   for (std::size_t n = 0; n < h.size(); ++n) {
     const std::int32_t parent = h.node(static_cast<std::int32_t>(n)).parent;
     if (parent < 0) continue;
-    for (std::size_t i = 0; i < nb; ++i) e[n * nb + i] += e[static_cast<std::size_t>(parent) * nb + i];
+    for (std::size_t i = 0; i < nb; ++i)
+      e[n * nb + i] += e[static_cast<std::size_t>(parent) * nb + i];
   }
   return e;
 }
@@ -119,7 +121,8 @@ std::shared_ptr<const EmitterSurfaceTree> HrSolution::emitter_tree(int surface) 
   return tree;
 }
 
-MultiBlockResult HrSolution::result_blocks(const PreparedScene& prepared, const Stats& stats) const {
+MultiBlockResult HrSolution::result_blocks(const PreparedScene& prepared,
+                                           const Stats& stats) const {
   const HrHierarchy& h = data_.hierarchy;
   const Scene& scene = prepared.scene();
   const auto nb = static_cast<std::size_t>(h.bands());
@@ -134,7 +137,8 @@ MultiBlockResult HrSolution::result_blocks(const PreparedScene& prepared, const 
   for (const ReceiverSurface& r : prepared.receivers()) {
     normals.push_back(r.normal);
     const auto found = std::find(emitting_layers_.begin(), emitting_layers_.end(), r.layer);
-    slot_of_surface.push_back(found == emitting_layers_.end() ? -1 : static_cast<int>(found - emitting_layers_.begin()));
+    slot_of_surface.push_back(
+        found == emitting_layers_.end() ? -1 : static_cast<int>(found - emitting_layers_.begin()));
   }
   const HrLinkGather gather(h, data_.links, normals, slot_of_surface, slots, prepared.rays(),
                             prepared.visibility().ray_epsilon_m);
@@ -155,13 +159,15 @@ MultiBlockResult HrSolution::result_blocks(const PreparedScene& prepared, const 
       std::vector<std::int32_t> leaves;
       for_each_leaf(h, h.surface_roots(r.surface_id), [&](std::int32_t n) { leaves.push_back(n); });
       std::vector<std::string> names;
-      for (int l : emitting_layers_) names.push_back("E_" + scene.layers[static_cast<std::size_t>(l)].name);
+      for (int l : emitting_layers_)
+        names.push_back("E_" + scene.layers[static_cast<std::size_t>(l)].name);
       names.emplace_back("E_total");
       if (df_reference_lux > 0.0) names.emplace_back("DF_percent");
       names.emplace_back("L_cd_m2");
       if (declared_bands > 1)
         for (int b = 0; b < declared_bands; ++b)
-          names.push_back("E_total_" + band_array_suffix(scene.spectrum.bands_nm[static_cast<std::size_t>(b)]));
+          names.push_back("E_total_" +
+                          band_array_suffix(scene.spectrum.bands_nm[static_cast<std::size_t>(b)]));
       const std::size_t width = names.size();
       // Vertex values, per (leaf, vertex) row: the direct light of the source links, whose
       // leaf means are averaged around the vertex (hr_vertex_values.hpp), plus the light of
@@ -170,7 +176,8 @@ MultiBlockResult HrSolution::result_blocks(const PreparedScene& prepared, const 
       for (const std::int32_t n : leaves) polygons.push_back(&h.node(n).polygon);
       const VertexStencils stencils = vertex_stencils(polygons, r.normal, kVertexTolerance_m);
       std::vector<std::size_t> first_row(leaves.size() + 1, 0);
-      for (std::size_t i = 0; i < leaves.size(); ++i) first_row[i + 1] = first_row[i] + polygons[i]->size();
+      for (std::size_t i = 0; i < leaves.size(); ++i)
+        first_row[i + 1] = first_row[i] + polygons[i]->size();
       std::vector<double> vertex_values(first_row.back() * width, 0.0);
       tbb::parallel_for(std::size_t{0}, leaves.size(), [&](std::size_t i) {
         const HrNode& node = h.node(leaves[i]);
@@ -179,7 +186,8 @@ MultiBlockResult HrSolution::result_blocks(const PreparedScene& prepared, const 
           const std::size_t row = first_row[i] + v;
           std::fill(e.begin(), e.end(), 0.0);
           for (std::size_t k = stencils.offsets[row]; k < stencils.offsets[row + 1]; ++k) {
-            const auto leaf = static_cast<std::size_t>(leaves[static_cast<std::size_t>(stencils.leaf[k])]);
+            const auto leaf =
+                static_cast<std::size_t>(leaves[static_cast<std::size_t>(stencils.leaf[k])]);
             for (std::size_t j = 0; j < slots * nb; ++j)
               e[j] += stencils.weight[k] * direct[j / nb][leaf * nb + j % nb];
           }
@@ -195,15 +203,20 @@ MultiBlockResult HrSolution::result_blocks(const PreparedScene& prepared, const 
           *out++ = total_lux;
           if (df_reference_lux > 0.0) *out++ = 100.0 * total_lux / df_reference_lux;
           std::vector<double> radiosity(nb);
-          for (std::size_t b = 0; b < nb; ++b) radiosity[b] = r.reflectance[b] * total[b] + r.exitance_lm_m2[b];
-          *out++ = photometric_value(radiosity, weights) / std::numbers::pi;  // L = B / π (Lambertian)
+          for (std::size_t b = 0; b < nb; ++b)
+            radiosity[b] = r.reflectance[b] * total[b] + r.exitance_lm_m2[b];
+          *out++ =
+              photometric_value(radiosity, weights) / std::numbers::pi;  // L = B / π (Lambertian)
           if (declared_bands > 1)
-            for (int b = 0; b < declared_bands; ++b) *out++ = nb == 1 ? total[0] : total[static_cast<std::size_t>(b)];
+            for (int b = 0; b < declared_bands; ++b)
+              *out++ = nb == 1 ? total[0] : total[static_cast<std::size_t>(b)];
         }
       });
       std::vector<NamedArray*> point_arrays;
-      for (const std::string& name : names) array(block.point_arrays, name);  // first create, then point
-      for (const std::string& name : names) point_arrays.push_back(&array(block.point_arrays, name));
+      for (const std::string& name : names)
+        array(block.point_arrays, name);  // first create, then point
+      for (const std::string& name : names)
+        point_arrays.push_back(&array(block.point_arrays, name));
       std::size_t row = 0;
       for (const std::int32_t n : leaves) {
         const HrNode& node = h.node(n);
@@ -211,7 +224,8 @@ MultiBlockResult HrSolution::result_blocks(const PreparedScene& prepared, const 
         for (std::size_t v = 0; v < node.polygon.size(); ++v, ++row) {
           block.points.push_back(node.polygon[v]);
           block.connectivity.push_back(base + static_cast<int>(v));
-          for (std::size_t a = 0; a < width; ++a) point_arrays[a]->values.push_back(vertex_values[row * width + a]);
+          for (std::size_t a = 0; a < width; ++a)
+            point_arrays[a]->values.push_back(vertex_values[row * width + a]);
         }
         block.cell_offsets.push_back(static_cast<int>(block.connectivity.size()));
         array(block.cell_arrays, "surface_id", true).values.push_back(r.surface_id);
@@ -219,10 +233,13 @@ MultiBlockResult HrSolution::result_blocks(const PreparedScene& prepared, const 
         array(block.cell_arrays, "depth", true).values.push_back(node.depth);
         array(block.cell_arrays, "area_m2").values.push_back(node.area_m2);
         array(block.cell_arrays, "samples", true).values.push_back(0);
-        array(block.cell_arrays, "links", true).values.push_back(links_in[static_cast<std::size_t>(n)]);
+        array(block.cell_arrays, "links", true)
+            .values.push_back(links_in[static_cast<std::size_t>(n)]);
         // HR has no unshot flux; its analogue is what the last sweep still changed.
         array(block.cell_arrays, "residue_lm")
-            .values.push_back(data_.last_change_lm.empty() ? 0.0 : data_.last_change_lm[static_cast<std::size_t>(n)]);
+            .values.push_back(data_.last_change_lm.empty()
+                                  ? 0.0
+                                  : data_.last_change_lm[static_cast<std::size_t>(n)]);
       }
     }
     if (any_surface) result.blocks.push_back(std::move(block));
@@ -251,7 +268,8 @@ MultiBlockResult HrSolution::mesh_blocks(const PreparedScene& prepared, const St
     for (const HrSourceLink& link : data_.source_links) {
       if (link.layer != layer) continue;
       for (std::size_t i = 0; i < nb; ++i)
-        e[static_cast<std::size_t>(link.receiver) * nb + i] += static_cast<double>(link.irradiance[i]);
+        e[static_cast<std::size_t>(link.receiver) * nb + i] +=
+            static_cast<double>(link.irradiance[i]);
       ++count[static_cast<std::size_t>(link.receiver)];
     }
     PolygonMeshBlock block;
@@ -279,7 +297,8 @@ MultiBlockResult HrSolution::mesh_blocks(const PreparedScene& prepared, const St
     }
     if (block.cell_offsets.size() == 1) {
       array(block.point_arrays, "E_" + name);
-      for (const char* n : {"surface_id", "layer_id", "depth", "samples", "links"}) array(block.cell_arrays, n, true);
+      for (const char* n : {"surface_id", "layer_id", "depth", "samples", "links"})
+        array(block.cell_arrays, n, true);
       array(block.cell_arrays, "area_m2");
     }
     result.blocks.push_back(std::move(block));

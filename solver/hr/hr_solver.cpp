@@ -26,7 +26,11 @@ class HrRun {
  public:
   HrRun(const PreparedScene& scene, Stats& stats, const HrSettings& settings,
         const ProgressCallback& progress)
-      : scene_(scene), stats_(stats), settings_(settings), progress_(progress), start_(Clock::now()) {
+      : scene_(scene),
+        stats_(stats),
+        settings_(settings),
+        progress_(progress),
+        start_(Clock::now()) {
     result_.hierarchy = HrHierarchy(scene.bands());
   }
 
@@ -42,12 +46,14 @@ class HrRun {
   HrHierarchy& h() { return result_.hierarchy; }
   const HrHierarchy& h() const { return result_.hierarchy; }
   bool splittable(std::int32_t n) const {
-    return h().node(n).area_m2 > 2.0 * settings_.min_area_m2 && h().node(n).depth < settings_.max_depth;
+    return h().node(n).area_m2 > 2.0 * settings_.min_area_m2 &&
+           h().node(n).depth < settings_.max_depth;
   }
   double photometric(std::span<const double> bands) const {
     return photometric_value(bands, scene_.photopic_weights());
   }
-  void report(const std::string& phase, std::size_t done, std::size_t total, int sweep, double ratio);
+  void report(const std::string& phase, std::size_t done, std::size_t total, int sweep,
+              double ratio);
 
   void build_roots();
   void build_source_links();
@@ -88,7 +94,8 @@ void HrRun::build_roots() {
     if (!r.active()) continue;
     for (const Polygon& piece : r.pieces) {
       const std::int32_t n = h().add_root(piece, r.normal, r.surface_id);
-      for (std::size_t b = 0; b < r.exitance_lm_m2.size(); ++b) h().radiosity(n)[b] = r.exitance_lm_m2[b];
+      for (std::size_t b = 0; b < r.exitance_lm_m2.size(); ++b)
+        h().radiosity(n)[b] = r.exitance_lm_m2[b];
     }
     area_m2 += r.area_m2;
   }
@@ -151,7 +158,8 @@ void HrRun::build_source_links() {
     std::vector<Pending> next;
     for (std::size_t i = 0; i < wave.size(); ++i) {
       if (!reaches[i]) continue;
-      if (static_cast<double>(evaluated[i].spread_lux) > threshold_lux && splittable(wave[i].node)) {
+      if (static_cast<double>(evaluated[i].spread_lux) > threshold_lux &&
+          splittable(wave[i].node)) {
         const std::int32_t c = h().subdivide(wave[i].node, normal(wave[i].node));
         next.push_back({c, wave[i].set});
         next.push_back({c + 1, wave[i].set});
@@ -185,19 +193,20 @@ bool HrRun::refine_surface_links(bool initial) {
     // receiver (the seed paper's "illuminance constant" test, absolute threshold ε E_ref),
     // all of it when a shadow ray was blocked: four rays that all hit an occluder from one
     // side of a shadow edge do not show the node is dark on the other side.
-    const double error_lux = settings_.criterion == HrCriterion::bf
-                                 ? b * static_cast<double>(link.form_factor)
-                                 : b * (static_cast<double>(link.form_factor_spread) *
-                                            static_cast<double>(link.visibility) +
-                                        (link.visibility < 1.0f ? static_cast<double>(link.form_factor)
-                                                                : 0.0));
+    const double error_lux =
+        settings_.criterion == HrCriterion::bf
+            ? b * static_cast<double>(link.form_factor)
+            : b * (static_cast<double>(link.form_factor_spread) *
+                       static_cast<double>(link.visibility) +
+                   (link.visibility < 1.0f ? static_cast<double>(link.form_factor) : 0.0));
     return error_lux > threshold_lux;
   };
   // Children links of a failed link; false when neither end can be split.
   std::vector<HrLink> next;
   const auto split = [&](const HrLink& link) {
     const std::int32_t q = link.receiver, p = link.source;
-    const bool split_receiver = splittable(q) && (!splittable(p) || h().node(q).area_m2 >= h().node(p).area_m2);
+    const bool split_receiver =
+        splittable(q) && (!splittable(p) || h().node(q).area_m2 >= h().node(p).area_m2);
     if (split_receiver) {
       const std::int32_t c = h().subdivide(q, normal(q));
       next.push_back(HrLink{c, p, 0.0f, 0.0f});
@@ -307,7 +316,8 @@ double HrRun::sweep() {
               for (std::size_t b = 0; b < nb; ++b)
                 e[b] = g[b] + (node.parent >= 0 ? hh.irradiance(node.parent)[b] : 0.0);
               if (node.leaf()) {
-                const ReceiverSurface& s = scene_.receivers()[static_cast<std::size_t>(node.surface)];
+                const ReceiverSurface& s =
+                    scene_.receivers()[static_cast<std::size_t>(node.surface)];
                 const auto bb = hh.radiosity(n);
                 double delta = 0.0;
                 for (std::size_t b = 0; b < nb; ++b) {
@@ -372,7 +382,9 @@ HrSolveResult HrRun::run() {
   }
   stats.iterations = sweeps_;
   stats.convergence_ratio = ratio;
-  stats.stop_reason = source_flux_lm_ <= 0.0 ? "no_sources" : ratio < target ? "converged" : "max_iterations";
+  stats.stop_reason = source_flux_lm_ <= 0.0 ? "no_sources"
+                      : ratio < target       ? "converged"
+                                             : "max_iterations";
   stats.wall_s["links"] = links_s;
   stats.wall_s["gather"] = gather_s;
   stats.sample_points = sample_points_;
@@ -387,10 +399,12 @@ HrSettings hr_settings_from(const SolverSettings& settings) {
   // A_ε: HR's leaves are constant, so their size bounds the error at corners and shadow edges
   // however small ε gets; below ε = 1% (the seed paper's threshold, where min_sample_distance
   // applies) the minimum edge therefore shrinks with ε: h = d · ε / 1%.
-  const double edge_m = settings.min_sample_distance * std::min(1.0, settings.relative_error / kMinEdgeEpsilon);
+  const double edge_m =
+      settings.min_sample_distance * std::min(1.0, settings.relative_error / kMinEdgeEpsilon);
   hr.min_area_m2 = edge_m * edge_m;
   hr.convergence = settings.convergence;
-  hr.criterion = settings.hr_criterion == "illuminance" ? HrCriterion::illuminance : HrCriterion::bf;
+  hr.criterion =
+      settings.hr_criterion == "illuminance" ? HrCriterion::illuminance : HrCriterion::bf;
   return hr;
 }
 

@@ -7,18 +7,18 @@
 #include <memory>
 
 #include "solver/hr/hr_links.hpp"
-#include "solver/progress.hpp"
 #include "solver/prepared/prepared_scene.hpp"
+#include "solver/progress.hpp"
 #include "solver/stats.hpp"
 
 namespace imrad {
 
 struct HrSolveResult {
   HrHierarchy hierarchy{1};
-  std::vector<HrLink> links;                  // sorted by receiver
-  std::vector<HrSourceLink> source_links;     // sorted by receiver
-  std::vector<double> last_change_lm;         // per node: A |ΔB| of the last sweep (leaves)
-  double reference_lux = 0.0;                 // E_ref = Φ_sources / A_receivers
+  std::vector<HrLink> links;               // sorted by receiver
+  std::vector<HrSourceLink> source_links;  // sorted by receiver
+  std::vector<double> last_change_lm;      // per node: A |ΔB| of the last sweep (leaves)
+  double reference_lux = 0.0;              // E_ref = Φ_sources / A_receivers
 };
 
 class HrSolution;

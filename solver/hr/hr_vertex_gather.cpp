@@ -15,7 +15,8 @@ constexpr double kVertexInset = 1e-3;
 
 // The fraction of shadow rays from y to the source's centroid and its vertices pulled halfway
 // in that get through.
-double point_visibility(const Vec3& y, const HrNode& source, const RayCaster& rays, double ray_epsilon_m) {
+double point_visibility(const Vec3& y, const HrNode& source, const RayCaster& rays,
+                        double ray_epsilon_m) {
   std::vector<ShadowRay> batch;
   const auto add = [&](const Vec3& q) {
     const Vec3 d = q - y;
@@ -35,8 +36,9 @@ double point_visibility(const Vec3& y, const HrNode& source, const RayCaster& ra
 }  // namespace
 
 HrLinkGather::HrLinkGather(const HrHierarchy& hierarchy, const std::vector<HrLink>& links,
-                           const std::vector<Vec3>& surface_normals, const std::vector<int>& slot_of_surface,
-                           std::size_t slots, const RayCaster& rays, double ray_epsilon_m)
+                           const std::vector<Vec3>& surface_normals,
+                           const std::vector<int>& slot_of_surface, std::size_t slots,
+                           const RayCaster& rays, double ray_epsilon_m)
     : h_(hierarchy),
       links_(links),
       normals_(surface_normals),
@@ -68,29 +70,35 @@ HrLinkGather::HrLinkGather(const HrHierarchy& hierarchy, const std::vector<HrLin
     const Vec3& normal = surface_normals[static_cast<std::size_t>(node.surface)];
     double* out = values_.data() + table_[n];
     for (std::size_t p = 0; p <= node.polygon.size(); ++p, out += width_) {
-      const Vec3 y = p == 0 ? node.centroid : node.polygon[p - 1] + kVertexInset * (node.centroid - node.polygon[p - 1]);
+      const Vec3 y =
+          p == 0 ? node.centroid
+                 : node.polygon[p - 1] + kVertexInset * (node.centroid - node.polygon[p - 1]);
       for (std::size_t k = offsets[n]; k < offsets[n + 1]; ++k) {
         const HrLink& link = links[k];
         const HrNode& source = h_.node(link.source);
         const auto surface = static_cast<std::size_t>(source.surface);
         const int slot = slot_of_surface[surface];
         if (slot < 0) continue;
-        if ((y - source.centroid).dot(surface_normals[surface]) <= 0.0) continue;  // behind the source
+        if ((y - source.centroid).dot(surface_normals[surface]) <= 0.0)
+          continue;  // behind the source
         // E = B · F · V, Lambert's formula at y.
         if (link.visibility < 1.0f) continue;  // (partly) blocked: evaluated at the point (add_at)
         const double t = point_polygon_form_factor(y, normal, source.polygon);
         const auto b = h_.radiosity(link.source);
-        for (std::size_t i = 0; i < nb; ++i) out[static_cast<std::size_t>(slot) * nb + i] += t * b[i];
+        for (std::size_t i = 0; i < nb; ++i)
+          out[static_cast<std::size_t>(slot) * nb + i] += t * b[i];
       }
     }
   });
 }
 
-void HrLinkGather::add_at(std::int32_t leaf, const Vec3& x, const Vec3& normal, std::span<double> out) const {
+void HrLinkGather::add_at(std::int32_t leaf, const Vec3& x, const Vec3& normal,
+                          std::span<double> out) const {
   const auto nb = static_cast<std::size_t>(h_.bands());
   const Vec3 y = x + kVertexInset * (h_.node(leaf).centroid - x);
   for (std::int32_t a = leaf; a >= 0; a = h_.node(a).parent) {
-    for (std::size_t p = partial_offsets_[static_cast<std::size_t>(a)]; p < partial_offsets_[static_cast<std::size_t>(a) + 1]; ++p) {
+    for (std::size_t p = partial_offsets_[static_cast<std::size_t>(a)];
+         p < partial_offsets_[static_cast<std::size_t>(a) + 1]; ++p) {
       const HrLink& link = links_[partial_[p]];
       const HrNode& source = h_.node(link.source);
       const auto surface = static_cast<std::size_t>(source.surface);
@@ -98,7 +106,8 @@ void HrLinkGather::add_at(std::int32_t leaf, const Vec3& x, const Vec3& normal, 
       if (slot < 0 || (y - source.centroid).dot(normals_[surface]) <= 0.0) continue;
       const double f = point_polygon_form_factor(y, normal, source.polygon);
       if (!(f > 0.0)) continue;
-      const double t = f * point_visibility(y, source, rays_, ray_epsilon_m_);  // E = B · F · V at y
+      const double t =
+          f * point_visibility(y, source, rays_, ray_epsilon_m_);  // E = B · F · V at y
       const auto b = h_.radiosity(link.source);
       for (std::size_t i = 0; i < nb; ++i) out[static_cast<std::size_t>(slot) * nb + i] += t * b[i];
     }
@@ -111,7 +120,8 @@ void HrLinkGather::add_at(std::int32_t leaf, const Vec3& x, const Vec3& normal, 
     std::size_t best = 0;
     double best_min = -std::numeric_limits<double>::infinity(), wb = 0.0, wc = 0.0;
     for (std::size_t i = 0; i < n; ++i) {
-      const Vec3 e1 = node.polygon[i] - node.centroid, e2 = node.polygon[(i + 1) % n] - node.centroid;
+      const Vec3 e1 = node.polygon[i] - node.centroid,
+                 e2 = node.polygon[(i + 1) % n] - node.centroid;
       const Vec3 d = x - node.centroid;
       const double area2 = e1.cross(e2).dot(normal);
       if (area2 == 0.0) continue;
@@ -122,7 +132,8 @@ void HrLinkGather::add_at(std::int32_t leaf, const Vec3& x, const Vec3& normal, 
     const double* t = values_.data() + table;
     const double* tb = t + (1 + best) * width_;
     const double* tc = t + (1 + (best + 1) % n) * width_;
-    for (std::size_t j = 0; j < width_; ++j) out[j] += (1.0 - wb - wc) * t[j] + wb * tb[j] + wc * tc[j];
+    for (std::size_t j = 0; j < width_; ++j)
+      out[j] += (1.0 - wb - wc) * t[j] + wb * tb[j] + wc * tc[j];
   }
 }
 

@@ -1,17 +1,16 @@
 #pragma once
 // HR's final gather for display (a local pass on the link hierarchy at mesh vertices, in the
-// spirit of Lischinski, Tampieri & Greenberg 1993): a link accepted on a coarse node carries F averaged over
-// that node, and near a corner that node's leaves see the source far worse than the mean; the
-// per-link errors, each below the oracle's threshold, add up along a leaf's ancestors. Here
-// each node's surface links are re-evaluated at the node's centroid and vertices,
-// T(y) = Σ B_S · F(y → S) · V_link (Lambert's point factor, the link's visibility fraction),
-// and the irradiance at a point x of a leaf is Σ over the leaf and its ancestors of T
-// interpolated linearly at x on the node's centroid fan. The links and radiosities of the
-// solution are kept; only the constant F becomes a linear function over each receiver. A link
-// some of whose shadow rays were blocked (V < 1; V = 0 too: four rays from one side of a
-// shadow edge say nothing of the other side) is instead evaluated at the point itself, F and V
-// (rays to the source's sample points): a shadow edge (a panel 1 cm under a ceiling) crossing
-// a receiver is not linear over it.
+// spirit of Lischinski, Tampieri & Greenberg 1993): a link accepted on a coarse node carries F
+// averaged over that node, and near a corner that node's leaves see the source far worse than the
+// mean; the per-link errors, each below the oracle's threshold, add up along a leaf's ancestors.
+// Here each node's surface links are re-evaluated at the node's centroid and vertices, T(y) = Σ B_S
+// · F(y → S) · V_link (Lambert's point factor, the link's visibility fraction), and the irradiance
+// at a point x of a leaf is Σ over the leaf and its ancestors of T interpolated linearly at x on
+// the node's centroid fan. The links and radiosities of the solution are kept; only the constant F
+// becomes a linear function over each receiver. A link some of whose shadow rays were blocked (V <
+// 1; V = 0 too: four rays from one side of a shadow edge say nothing of the other side) is instead
+// evaluated at the point itself, F and V (rays to the source's sample points): a shadow edge (a
+// panel 1 cm under a ceiling) crossing a receiver is not linear over it.
 #include <cstdint>
 #include <span>
 #include <vector>
@@ -42,11 +41,11 @@ class HrLinkGather {
   const std::vector<int>& slots_;
   const RayCaster& rays_;
   double ray_epsilon_m_;
-  std::size_t width_;                    // slots · bands
+  std::size_t width_;                         // slots · bands
   std::vector<std::size_t> partial_offsets_;  // per node: its partly visible links in partial_
   std::vector<std::size_t> partial_;
-  std::vector<std::int64_t> table_;      // per node: offset into values_, -1 without links
-  std::vector<double> values_;           // per linked node: (1 + vertices) × width_
+  std::vector<std::int64_t> table_;  // per node: offset into values_, -1 without links
+  std::vector<double> values_;       // per linked node: (1 + vertices) × width_
 };
 
 }  // namespace imrad

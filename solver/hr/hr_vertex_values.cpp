@@ -58,11 +58,14 @@ class LeafGrid {
  private:
   Vec2 project(const Vec3& q) const { return Vec2(q.dot(u_), q.dot(v_)); }
   std::pair<int, int> cell(const Vec2& p) const {
-    const auto clamp = [](double t, int n) { return std::clamp(static_cast<int>(std::floor(t)), 0, n - 1); };
+    const auto clamp = [](double t, int n) {
+      return std::clamp(static_cast<int>(std::floor(t)), 0, n - 1);
+    };
     return {clamp((p.x() - lo_.x()) / cell_m_, nx_), clamp((p.y() - lo_.y()) / cell_m_, ny_)};
   }
   std::size_t index(int x, int y) const {
-    return static_cast<std::size_t>(y) * static_cast<std::size_t>(nx_) + static_cast<std::size_t>(x);
+    return static_cast<std::size_t>(y) * static_cast<std::size_t>(nx_) +
+           static_cast<std::size_t>(x);
   }
 
   Vec3 u_, v_;
@@ -74,7 +77,8 @@ class LeafGrid {
 
 // The angle `polygon` covers around `q` (q in its closure): its interior angle when q is one
 // of its corners, π on an edge, 2π inside.
-double covered_angle(const Polygon& polygon, const Vec3& normal, const Vec3& q, double tolerance_m) {
+double covered_angle(const Polygon& polygon, const Vec3& normal, const Vec3& q,
+                     double tolerance_m) {
   const std::size_t n = polygon.size();
   for (std::size_t i = 0; i < n; ++i) {
     if ((polygon[i] - q).norm() > tolerance_m) continue;

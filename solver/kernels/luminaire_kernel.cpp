@@ -24,8 +24,8 @@ void luminaire_illuminance(const PointLuminaire& luminaire, std::span<const Vec3
     if (candela <= 0.0) continue;
     // Inverse-square law with Lambert's cosine: E = I cos θ / d².
     out_lux[i] = candela * cos_receiver / d2;
-    shadow.push_back(ShadowRay{points[i], to_luminaire / d, shadow_ray_epsilon_m,
-                               d - shadow_ray_epsilon_m});
+    shadow.push_back(
+        ShadowRay{points[i], to_luminaire / d, shadow_ray_epsilon_m, d - shadow_ray_epsilon_m});
     which.push_back(i);
   }
   if (shadow.empty()) return;

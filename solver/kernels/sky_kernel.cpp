@@ -1,8 +1,8 @@
 #include "solver/kernels/sky_kernel.hpp"
 
 #include <algorithm>
-#include <limits>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 #include "solver/geometry/polygon_split.hpp"
@@ -108,7 +108,8 @@ void portal_sky_view(const Vec3& point, const Vec3& normal, const RayCaster& ray
   batch.reserve(pieces.size());
   for (const PortalPiece& piece : pieces) {
     candidates.push_back(make_sky_view_piece(piece.direction, piece.weight_sr, piece.ground));
-    batch.push_back(ShadowRay{point, sky_view_direction(candidates.back()), settings.ray_epsilon_m, settings.ray_far_m});
+    batch.push_back(ShadowRay{point, sky_view_direction(candidates.back()), settings.ray_epsilon_m,
+                              settings.ray_far_m});
   }
   std::vector<std::uint8_t> blocked(batch.size());
   // One ray covers both legs: point → portal inside, portal → far away outside (portals are
@@ -118,8 +119,8 @@ void portal_sky_view(const Vec3& point, const Vec3& normal, const RayCaster& ray
   counters.portal_pieces += pieces.size();
   for (std::size_t i = 0; i < pieces.size(); ++i) {
     const PortalPiece& piece = pieces[i];
-    const PortalCrossing crossing =
-        cross_portals(portals, point, batch[i].direction, settings.ray_epsilon_m, settings.ray_far_m);
+    const PortalCrossing crossing = cross_portals(portals, point, batch[i].direction,
+                                                  settings.ray_epsilon_m, settings.ray_far_m);
     // Counted at the first portal it crosses only, when that one samples this direction
     // itself (it faces the point), so overlapping portals do not count the sky twice. That,
     // and the transmittance, are the portals' alone: kept for blocked pieces too.
@@ -154,7 +155,8 @@ void retrace_sky_view(const Vec3& point, const RayCaster& rays, const SkySamplin
   std::vector<std::uint8_t> blocked(batch.size());
   rays.occluded(batch, blocked);
   counters.sky_rays += batch.size();
-  for (std::size_t k = 0; k < cast.size(); ++k) set_sky_view_blocked(view[cast[k]], blocked[k] != 0);
+  for (std::size_t k = 0; k < cast.size(); ++k)
+    set_sky_view_blocked(view[cast[k]], blocked[k] != 0);
 }
 
 namespace {

@@ -48,9 +48,8 @@ double recurse(const Context& ctx, const Polygon& piece, int depth) {
     const double length = d.norm();
     if (length <= 2.0 * ctx.settings.ray_epsilon_m) continue;
     if (ctx.normal.dot(d) <= 0.0) continue;  // this quarter lies behind the receiver plane
-    shadow[static_cast<std::size_t>(usable++)] =
-        ShadowRay{ctx.point, d / length, ctx.settings.ray_epsilon_m,
-                  length - ctx.settings.ray_epsilon_m};
+    shadow[static_cast<std::size_t>(usable++)] = ShadowRay{
+        ctx.point, d / length, ctx.settings.ray_epsilon_m, length - ctx.settings.ray_epsilon_m};
   }
   if (usable == 0) return form_factor;  // touching the point: nothing can come between
   std::array<std::uint8_t, 4> blocked{};

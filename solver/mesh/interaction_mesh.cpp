@@ -8,7 +8,8 @@
 
 namespace imrad {
 
-std::int32_t InteractionMesh::add_vertex(const Vec3& position, std::span<const double> band_values) {
+std::int32_t InteractionMesh::add_vertex(const Vec3& position,
+                                         std::span<const double> band_values) {
   positions_.push_back(position);
   for (int b = 0; b < bands_; ++b)
     values_.push_back(static_cast<float>(band_values[static_cast<std::size_t>(b)]));
@@ -89,7 +90,8 @@ void InteractionMesh::interpolate(std::size_t node, const Vec3& point,
   thread_local Polygon polygon;
   thread_local std::vector<double> weights;
   polygon.clear();
-  for (std::int32_t v : node_vertex_ids(node)) polygon.push_back(positions_[static_cast<std::size_t>(v)]);
+  for (std::int32_t v : node_vertex_ids(node))
+    polygon.push_back(positions_[static_cast<std::size_t>(v)]);
   weights.resize(polygon.size());
   wachspress_weights(polygon, normal_, point, weights);
   for (int b = 0; b < bands_; ++b) out_bands[static_cast<std::size_t>(b)] = 0.0;
@@ -146,7 +148,8 @@ void InteractionMesh::integrate(std::span<double> out_flux_bands) const {
       const double area = correction * polygon_area(polygon);
       for (int b = 0; b < bands_; ++b) {
         double sum = 0.0;
-        for (std::int32_t v : ids) sum += static_cast<double>(vertex_values(v)[static_cast<std::size_t>(b)]);
+        for (std::int32_t v : ids)
+          sum += static_cast<double>(vertex_values(v)[static_cast<std::size_t>(b)]);
         out_flux_bands[static_cast<std::size_t>(b)] += area * sum / 3.0;
       }
       return;
@@ -163,7 +166,8 @@ void InteractionMesh::integrate(std::span<double> out_flux_bands) const {
         const auto sb = static_cast<std::size_t>(b);
         out_flux_bands[sb] += area *
                               (centre[sb] + static_cast<double>(vertex_values(ids[k])[sb]) +
-                               static_cast<double>(vertex_values(ids[k1])[sb])) / 3.0;
+                               static_cast<double>(vertex_values(ids[k1])[sb])) /
+                              3.0;
       }
     }
   });

@@ -15,12 +15,12 @@ namespace imrad {
 class InteractionMesh {
  public:
   struct Node {
-    std::int32_t first_child = -1;  // children are first_child and first_child + 1; -1 = leaf
+    std::int32_t first_child = -1;   // children are first_child and first_child + 1; -1 = leaf
     std::int32_t vertex_offset = 0;  // into node_vertices
     std::uint16_t vertex_count = 0;
     std::uint8_t depth = 0;
-    std::uint8_t root = 0;       // index of the convex piece this node lies in (< 256 pieces)
-    std::uint16_t samples = 0;   // extra sample points evaluated for this node's criterion
+    std::uint8_t root = 0;      // index of the convex piece this node lies in (< 256 pieces)
+    std::uint16_t samples = 0;  // extra sample points evaluated for this node's criterion
     // Leaves: mean of the computed sample values over the mean of their linear
     // interpolation. A linear reconstruction of a curved field is biased (low where the light
     // is concave); the samples the criterion computed anyway measure by how much, and the
@@ -53,7 +53,9 @@ class InteractionMesh {
   // Queries.
   Polygon node_polygon(std::size_t node) const;
   std::span<const std::int32_t> node_vertex_ids(std::size_t node) const;
-  const Vec3& vertex_position(std::int32_t v) const { return positions_[static_cast<std::size_t>(v)]; }
+  const Vec3& vertex_position(std::int32_t v) const {
+    return positions_[static_cast<std::size_t>(v)];
+  }
   std::span<const float> vertex_values(std::int32_t v) const;
   // Per-band illuminance interpolated at a point of node `node` (Wachspress coordinates,
   // linear on triangles): the reconstruction the refinement criterion compares against.

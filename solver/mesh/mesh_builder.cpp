@@ -30,8 +30,8 @@ struct Pending {
   Polygon polygon;
   std::vector<Sample> samples;  // inherited from the parent, reused (paper §2.2)
   double dark_floor_lux;
-  std::int32_t old_node = -1;   // a rebuild: the node of the old mesh with this polygon
-  bool kept = false;            // a rebuild: the old node's subtree is copied as it is
+  std::int32_t old_node = -1;  // a rebuild: the node of the old mesh with this polygon
+  bool kept = false;           // a rebuild: the old node's subtree is copied as it is
 };
 
 class Builder {
@@ -46,7 +46,8 @@ class Builder {
         mesh_(bands_, normal) {}
 
   // A rebuild keeps the subtrees of `old` whose polygons `unchanged` accepts.
-  void rebuild_from(const InteractionMesh& old, const std::function<bool(const Polygon&)>& unchanged) {
+  void rebuild_from(const InteractionMesh& old,
+                    const std::function<bool(const Polygon&)>& unchanged) {
     old_ = &old;
     unchanged_ = &unchanged;
   }
@@ -54,7 +55,8 @@ class Builder {
   InteractionMesh run(const std::vector<Polygon>& pieces) {
     std::vector<Pending> roots;
     for (std::size_t r = 0; r < pieces.size(); ++r) {
-      const std::int32_t old_root = old_ && r < old_->root_count() ? static_cast<std::int32_t>(r) : -1;
+      const std::int32_t old_root =
+          old_ && r < old_->root_count() ? static_cast<std::int32_t>(r) : -1;
       const bool keep = keeps(old_root, pieces[r]);
       const auto ids = keep ? copy_vertices(old_root) : vertices_for(pieces[r]);
       mesh_.add_node(ids, 0, static_cast<int>(r));
@@ -70,7 +72,8 @@ class Builder {
   double photometric(std::span<const double> bands) const {
     double lux = 0.0;
     for (int b = 0; b < bands_; ++b)
-      lux += settings_.photopic_weights[static_cast<std::size_t>(b)] * bands[static_cast<std::size_t>(b)];
+      lux += settings_.photopic_weights[static_cast<std::size_t>(b)] *
+             bands[static_cast<std::size_t>(b)];
     return lux;
   }
 
@@ -97,7 +100,7 @@ class Builder {
         const Vec3 inward = centre - fresh[k];
         const double length = inward.norm();
         inset[k] = length > 0.0 ? Vec3(fresh[k] + std::min(settings_.vertex_inset_m, 0.5 * length) *
-                                                     inward / length)
+                                                      inward / length)
                                 : fresh[k];
       }
       std::vector<double> values(fresh.size() * static_cast<std::size_t>(bands_));
@@ -116,7 +119,8 @@ class Builder {
 
   // Whether the old node (of the same polygon, -1: none) is kept with its subtree.
   bool keeps(std::int32_t old_node, const Polygon& polygon) const {
-    return old_node >= 0 && old_->node(static_cast<std::size_t>(old_node)).vertex_count == polygon.size() &&
+    return old_node >= 0 &&
+           old_->node(static_cast<std::size_t>(old_node)).vertex_count == polygon.size() &&
            (*unchanged_)(polygon);
   }
 
@@ -189,9 +193,10 @@ class Builder {
     counters_.sample_points += accepted.size();
     mesh_.add_sample_points(accepted.size());
     for (std::size_t k = 0; k < accepted.size(); ++k)
-      samples.push_back(Sample{accepted[k], photometric(std::span<const double>(
-                                                values.data() + k * static_cast<std::size_t>(bands_),
-                                                static_cast<std::size_t>(bands_)))});
+      samples.push_back(Sample{
+          accepted[k],
+          photometric(std::span<const double>(values.data() + k * static_cast<std::size_t>(bands_),
+                                              static_cast<std::size_t>(bands_)))});
   }
 
   double node_max_lux(std::int32_t node, const std::vector<Sample>& samples) const {
@@ -239,8 +244,8 @@ class Builder {
     // loosened the test (a delta shot's ΔIM, small against IM) a spectrum change stayed 2–3%
     // off scratch in each band. In one band it is kept there too: without it the
     // daylit office's changes came out 0.10–0.27% RMS from scratch, not 0.05–0.18% (measured).
-    if ((own_scale || bands_ == 1) && sum_interpolated != 0.0 && sum_computed / sum_interpolated > 0.0 &&
-        bands_share_sign(node, sum_computed > 0.0))
+    if ((own_scale || bands_ == 1) && sum_interpolated != 0.0 &&
+        sum_computed / sum_interpolated > 0.0 && bands_share_sign(node, sum_computed > 0.0))
       mesh_.set_flux_correction(node, std::clamp(sum_computed / sum_interpolated, 0.5, 2.0));
     return true;
   }
@@ -256,8 +261,9 @@ class Builder {
         continue;
       }
       const double longest = longest_edge_length(p.polygon);
-      const bool splittable = longest >= settings_.min_sample_distance_m &&
-                              mesh_.node(static_cast<std::size_t>(p.node)).depth < settings_.max_depth;
+      const bool splittable =
+          longest >= settings_.min_sample_distance_m &&
+          mesh_.node(static_cast<std::size_t>(p.node)).depth < settings_.max_depth;
       if (splittable) add_samples(p.polygon, p.node, p.samples);
       mesh_.set_samples(p.node, static_cast<int>(p.samples.size()));
       if (p.dark_floor_lux < 0.0)
@@ -281,7 +287,8 @@ class Builder {
       mesh_.set_children(p.node, a);
 
       Pending child_a{a, halves.first, {}, p.dark_floor_lux, old_first, keep_a};
-      Pending child_b{b, halves.second, {}, p.dark_floor_lux, old_first >= 0 ? old_first + 1 : -1, keep_b};
+      Pending child_b{
+          b, halves.second, {}, p.dark_floor_lux, old_first >= 0 ? old_first + 1 : -1, keep_b};
       const double tolerance = 1e-9 * longest;
       for (const Sample& s : p.samples) {
         if (contains_point(halves.first, normal_, s.position, tolerance))
@@ -338,9 +345,11 @@ InteractionMesh build_interaction_mesh(const std::vector<Polygon>& pieces, const
   return builder.run(pieces);
 }
 
-InteractionMesh rebuild_interaction_mesh(const InteractionMesh& old, const std::vector<Polygon>& pieces,
-                                         const Vec3& normal, PointIlluminance& source,
-                                         const RefinementSettings& settings, MeshBuildCounters& counters,
+InteractionMesh rebuild_interaction_mesh(const InteractionMesh& old,
+                                         const std::vector<Polygon>& pieces, const Vec3& normal,
+                                         PointIlluminance& source,
+                                         const RefinementSettings& settings,
+                                         MeshBuildCounters& counters,
                                          const std::function<bool(const Polygon&)>& unchanged) {
   Builder builder(normal, source, settings, counters);
   builder.rebuild_from(old, unchanged);

@@ -56,9 +56,11 @@ InteractionMesh build_interaction_mesh(const std::vector<Polygon>& pieces, const
 // copied nodes' sample points are not counted again in sample_points(). (Tried: old values
 // for the samples of re-sampled ancestors outside the change; 7% fewer evaluations in the
 // test, not worth an approximation.)
-InteractionMesh rebuild_interaction_mesh(const InteractionMesh& old, const std::vector<Polygon>& pieces,
-                                         const Vec3& normal, PointIlluminance& source,
-                                         const RefinementSettings& settings, MeshBuildCounters& counters,
+InteractionMesh rebuild_interaction_mesh(const InteractionMesh& old,
+                                         const std::vector<Polygon>& pieces, const Vec3& normal,
+                                         PointIlluminance& source,
+                                         const RefinementSettings& settings,
+                                         MeshBuildCounters& counters,
                                          const std::function<bool(const Polygon&)>& unchanged);
 
 // Deterministic candidate sample points inside a convex polygon (Halton 2,3 over its bounding

@@ -14,7 +14,8 @@ struct Builder {
 
   // nodes[k] = the node of mesh k covering `index` (its deepest ancestor-or-self), -1 = none;
   // exact[k] = that node is this very node (not an ancestor).
-  void fill(std::size_t index, const std::vector<std::int64_t>& nodes, const std::vector<bool>& exact) {
+  void fill(std::size_t index, const std::vector<std::int64_t>& nodes,
+            const std::vector<bool>& exact) {
     bool any_children = false;
     for (std::size_t k = 0; k < meshes.size(); ++k)
       if (nodes[k] >= 0 && exact[k] &&
@@ -89,7 +90,8 @@ UnionTree build_union_tree(const std::vector<Polygon>& pieces, const Vec3& norma
     std::vector<std::int64_t> nodes(meshes.size(), -1);
     std::vector<bool> exact(meshes.size(), true);
     for (std::size_t k = 0; k < meshes.size(); ++k)
-      if (meshes[k] != nullptr && r < meshes[k]->root_count()) nodes[k] = static_cast<std::int64_t>(r);
+      if (meshes[k] != nullptr && r < meshes[k]->root_count())
+        nodes[k] = static_cast<std::int64_t>(r);
     builder.fill(r, nodes, exact);
   }
   return tree;
@@ -97,8 +99,7 @@ UnionTree build_union_tree(const std::vector<Polygon>& pieces, const Vec3& norma
 
 void for_each_union_leaf(const std::vector<Polygon>& pieces, const Vec3& normal,
                          const std::vector<const InteractionMesh*>& meshes, int bands,
-                         const std::function<void(const UnionLeaf&)>& visit,
-                         bool flux_corrected) {
+                         const std::function<void(const UnionLeaf&)>& visit, bool flux_corrected) {
   const UnionTree tree = build_union_tree(pieces, normal, meshes, bands, flux_corrected);
   for (const UnionNode& n : tree.nodes)
     if (n.first_child < 0) visit(UnionLeaf{n.polygon, n.depth, n.samples, n.values});

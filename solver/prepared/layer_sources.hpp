@@ -14,7 +14,7 @@ struct LuminaireEmitter {
   PointLuminaire luminaire;
   std::vector<double> band_factors;  // spectrum per computed band, Σ w_b s_b = 1
   std::string name;
-  std::optional<double> lumens;      // as the scene gave it (kept by photometry changes)
+  std::optional<double> lumens;  // as the scene gave it (kept by photometry changes)
   double spin_deg = 0.0;
 };
 

@@ -10,7 +10,9 @@ namespace imrad {
 namespace {
 
 bool all_equal(const std::vector<double>& v) {
-  return std::all_of(v.begin(), v.end(), [&](double x) { return std::abs(x - v.front()) <= 1e-12 * std::abs(v.front()); });
+  return std::all_of(v.begin(), v.end(), [&](double x) {
+    return std::abs(x - v.front()) <= 1e-12 * std::abs(v.front());
+  });
 }
 
 // A scene is grey when no material and no source distinguishes the bands: then one band is
@@ -62,10 +64,10 @@ bool scene_is_closed(const std::vector<ReceiverSurface>& receivers, const RayCas
         for (int j = 0; j < kSide; ++j) {
           const double u = (i + 0.5) / kSide, phi = 2.0 * M_PI * (j + 0.5) / kSide;
           const double radius = std::sqrt(u);
-          batch.push_back(ShadowRay{origin,
-                                    radius * std::cos(phi) * t + radius * std::sin(phi) * b +
-                                        std::sqrt(1.0 - u) * n,
-                                    epsilon_m, far_m});
+          batch.push_back(ShadowRay{
+              origin,
+              radius * std::cos(phi) * t + radius * std::sin(phi) * b + std::sqrt(1.0 - u) * n,
+              epsilon_m, far_m});
         }
       blocked.assign(batch.size(), 0);
       rays.occluded(batch, blocked);
@@ -137,7 +139,10 @@ PreparedScene::PreparedScene(const Scene& scene, const SolverSettings& settings)
   for (const Luminaire& l : scene.luminaires) {
     LuminaireEmitter e{PointLuminaire{l.position, LuminaireFrame(l.aim, l.spin_deg),
                                       IntensityDistribution(l.photometry), 180.0},
-                       {}, l.name, l.lumens, l.spin_deg};
+                       {},
+                       l.name,
+                       l.lumens,
+                       l.spin_deg};
     if (l.lumens) {
       const double flux = e.luminaire.distribution.total_flux_lm();
       if (flux > 0.0) e.luminaire.distribution = e.luminaire.distribution.scaled(*l.lumens / flux);
@@ -152,7 +157,8 @@ PreparedScene::PreparedScene(const Scene& scene, const SolverSettings& settings)
   }
 
   if (scene.sky) set_sky(*scene.sky);
-  for (const InputSurface& s : scene.surfaces) convex_pieces_ += static_cast<int>(s.convex_pieces.size());
+  for (const InputSurface& s : scene.surfaces)
+    convex_pieces_ += static_cast<int>(s.convex_pieces.size());
 }
 
 void PreparedScene::report(Stats& stats) const {
@@ -188,8 +194,8 @@ void PreparedScene::set_sky(const SkySpec& spec) {
       layer.source_flux_lm = 0.0;
     }
   sky_.reset();
-  if (portals_.empty() && scene_is_closed(receivers_, *rays_, visibility_.ray_epsilon_m,
-                                          100.0 * scene_diameter_m_)) {
+  if (portals_.empty() &&
+      scene_is_closed(receivers_, *rays_, visibility_.ray_epsilon_m, 100.0 * scene_diameter_m_)) {
     // Detected once: no ray from any surface leaves the scene, so no daylight can enter.
     sky_closed_scene_ = true;
     return;
@@ -244,8 +250,8 @@ void PreparedScene::rebuild_ray_caster() {
 }
 
 std::vector<int> PreparedScene::add_surfaces(const std::vector<InputSurface>& surfaces,
-                                           const std::vector<Layer>& layer_table,
-                                           const std::vector<Material>& material_table) {
+                                             const std::vector<Layer>& layer_table,
+                                             const std::vector<Material>& material_table) {
   std::vector<int> ids;
   for (const InputSurface& given : surfaces) {
     const Layer& layer_def = layer_table.at(static_cast<std::size_t>(given.layer));
@@ -253,8 +259,9 @@ std::vector<int> PreparedScene::add_surfaces(const std::vector<InputSurface>& su
     if (bands() == 1)
       for (double v : m.reflectance)
         if (std::abs(v - m.reflectance.front()) > 1e-12)
-          throw std::invalid_argument("adding a coloured material ('" + m.name +
-                                      "') to a scene solved grey (one band): solve the changed scene from scratch");
+          throw std::invalid_argument(
+              "adding a coloured material ('" + m.name +
+              "') to a scene solved grey (one band): solve the changed scene from scratch");
     int l = scene_.find_layer(layer_def.name);
     if (l < 0) {
       scene_.layers.push_back(layer_def);
@@ -284,7 +291,8 @@ std::vector<int> PreparedScene::add_surfaces(const std::vector<InputSurface>& su
     r.reflectance = pick_bands(m.reflectance, bands() == 1);
     r.exitance_lm_m2.assign(static_cast<std::size_t>(bands()), m.portal ? 0.0 : m.exitance_lm_m2);
     if (m.portal) {
-      for (const Polygon& p : s.convex_pieces) portals_.push_back(PortalOpening{p, s.normal, m.transmittance});
+      for (const Polygon& p : s.convex_pieces)
+        portals_.push_back(PortalOpening{p, s.normal, m.transmittance});
     } else {
       LayerSources& record = layers_[static_cast<std::size_t>(l)];
       record.surfaces.push_back(s.id);

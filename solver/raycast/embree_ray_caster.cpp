@@ -102,8 +102,7 @@ class EmbreeRayCaster final : public RayCaster {
       }
       rtcOccluded1M(scene_, &context, batch, static_cast<unsigned>(count), sizeof(RTCRay));
       // A blocked ray has tfar set to -inf by Embree.
-      for (std::size_t i = 0; i < count; ++i)
-        blocked[start + i] = batch[i].tfar < 0.0f ? 1 : 0;
+      for (std::size_t i = 0; i < count; ++i) blocked[start + i] = batch[i].tfar < 0.0f ? 1 : 0;
     }
     rays_cast_.fetch_add(rays.size(), std::memory_order_relaxed);
   }

@@ -65,7 +65,8 @@ PathEstimator::PathEstimator(const PreparedScene& prepared, const std::vector<in
     flux += l.photometric_exitance_lm_m2 * l.shape.area_m2;
     luminous_cdf_.push_back(flux);
   }
-  for (LuminousPiece& l : luminous_) l.probability = l.photometric_exitance_lm_m2 * l.shape.area_m2 / flux;
+  for (LuminousPiece& l : luminous_)
+    l.probability = l.photometric_exitance_lm_m2 * l.shape.area_m2 / flux;
 
   for (std::size_t l = 0; l < prepared.layer_count(); ++l) {
     const int column = column_of(column_of_layer, static_cast<int>(l));
@@ -80,7 +81,8 @@ PathEstimator::PathEstimator(const PreparedScene& prepared, const std::vector<in
     // The ground counts as the sky's even when the sky itself is dark (sun only).
     if (sky_->diffuse_horizontal_lux() > 0.0 || sky_->ground_luminance_cd_m2() > 0.0)
       sky_column_ = column_of(column_of_layer, scene.find_layer(scene.sky->sky_layer));
-    if (sky_->has_sun()) sun_column_ = column_of(column_of_layer, scene.find_layer(scene.sky->sun_layer));
+    if (sky_->has_sun())
+      sun_column_ = column_of(column_of_layer, scene.find_layer(scene.sky->sun_layer));
   }
   sun_cos_max_ = std::cos(kSunAngularRadiusDeg * kPi / 180.0);
   if (settings_.sun_patches && sun_column_ >= 0) sun_patches_ = SunPatchSampler(prepared.portals());
@@ -155,8 +157,8 @@ void PathEstimator::next_events(const Vec3& x, const Vec3& n, int depth, int pat
           mis = bsdf_density / (bsdf_density + p_patch);
         }
         out[static_cast<std::size_t>(column(sun_column_))] +=
-            sky_->sun_direct_normal_lux() * cos_i * transmittance(x, dir, far_m_) *
-            weighted(beta) * mis;
+            sky_->sun_direct_normal_lux() * cos_i * transmittance(x, dir, far_m_) * weighted(beta) *
+            mis;
       }
     }
   }
@@ -175,8 +177,8 @@ void PathEstimator::next_events(const Vec3& x, const Vec3& n, int depth, int pat
           !rays_->occluded(ShadowRay{x, dir, epsilon_m_, d - epsilon_m_})) {
         const double p_light = piece.probability * d * d / (piece.shape.area_m2 * cos_y);
         // L = M / π (Lambertian emitter).
-        const double value = cos_x / (kPi * (p_light + cos_x / kPi)) *
-                             transmittance(x, dir, d - epsilon_m_);
+        const double value =
+            cos_x / (kPi * (p_light + cos_x / kPi)) * transmittance(x, dir, d - epsilon_m_);
         out[static_cast<std::size_t>(column(piece.column))] +=
             value * weighted(beta, piece.exitance_lm_m2);
       }
@@ -264,12 +266,14 @@ void PathEstimator::trace(const Vec3& position, const Vec3& normal, PathRng& rng
   std::vector<double>& beta = scratch.beta;
   beta.assign(weights_.size(), 1.0);
   Vec3 x = position, n = normal;
-  int path_column = -1;  // the layer of the first surface hit, once there is one
+  int path_column = -1;       // the layer of the first surface hit, once there is one
   double bsdf_density = 0.0;  // area density of the bounce that reached x (0: the probe)
 
   for (int depth = 0; depth < settings_.max_depth; ++depth) {
-    if (portal_sky) scratch.portals.prepare(portals, x, n);
-    else scratch.portals.clear();
+    if (portal_sky)
+      scratch.portals.prepare(portals, x, n);
+    else
+      scratch.portals.clear();
     next_events(x, n, depth, path_column, bsdf_density, rng, scratch, out);
 
     // Continue along a cosine-weighted direction (density cos θ / π).

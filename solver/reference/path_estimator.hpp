@@ -10,10 +10,10 @@
 #include <span>
 #include <vector>
 
+#include "solver/prepared/prepared_scene.hpp"
 #include "solver/reference/path_rng.hpp"
 #include "solver/reference/portal_sampler.hpp"
 #include "solver/reference/sun_patch_sampler.hpp"
-#include "solver/prepared/prepared_scene.hpp"
 
 namespace imrad {
 
@@ -67,8 +67,8 @@ class PathEstimator {
     int column;
   };
   struct Blocker {
-    int surface;   // receiver index
-    int luminous;  // index into luminous_, or -1
+    int surface;            // receiver index
+    int luminous;           // index into luminous_, or -1
     double plane_offset_m;  // n · p on the polygon's plane
   };
 

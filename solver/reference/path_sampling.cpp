@@ -48,8 +48,8 @@ Vec3 sample_polygon_point(const SampledPolygon& p, double u1, double u2) {
   // Pick a fan triangle by area with u1, reuse what is left of u1 inside it (still uniform).
   const double target = u1 * p.area_m2;
   const auto it = std::upper_bound(p.fan_cdf.begin(), p.fan_cdf.end(), target);
-  const std::size_t i = std::min<std::size_t>(static_cast<std::size_t>(it - p.fan_cdf.begin()),
-                                              p.fan_cdf.size() - 1);
+  const std::size_t i =
+      std::min<std::size_t>(static_cast<std::size_t>(it - p.fan_cdf.begin()), p.fan_cdf.size() - 1);
   const double low = i == 0 ? 0.0 : p.fan_cdf[i - 1];
   const double width = p.fan_cdf[i] - low;
   const double v = width > 0.0 ? std::clamp((target - low) / width, 0.0, 1.0) : 0.5;

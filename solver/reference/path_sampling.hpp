@@ -27,7 +27,7 @@ struct SampledPolygon {
   Polygon polygon;
   Vec3 normal = Vec3::UnitZ();  // unit, of the vertex order (polygon_normal)
   double area_m2 = 0.0;
-  std::vector<double> fan_cdf;  // fan_cdf[i] = area of triangles 0..i, the last = area_m2
+  std::vector<double> fan_cdf;    // fan_cdf[i] = area of triangles 0..i, the last = area_m2
   double edge_tolerance_m = 0.0;  // for ray tests on the outline, as cross_portals uses
 };
 SampledPolygon prepare_polygon(Polygon polygon);
@@ -36,6 +36,7 @@ Vec3 sample_polygon_point(const SampledPolygon& p, double u1, double u2);
 
 // Distance t > 0 along the unit direction where the ray from `origin` meets the convex
 // polygon, or a negative value when it misses (parallel, behind, or outside the outline).
-double ray_polygon_distance(const SampledPolygon& p, const Vec3& origin, const Vec3& unit_direction);
+double ray_polygon_distance(const SampledPolygon& p, const Vec3& origin,
+                            const Vec3& unit_direction);
 
 }  // namespace imrad

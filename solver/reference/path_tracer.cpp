@@ -64,7 +64,8 @@ std::vector<int> reference_layers(const PreparedScene& prepared) {
   return out;
 }
 
-ReferenceResult trace_reference(const PreparedScene& prepared, const std::vector<ProbePoint>& points,
+ReferenceResult trace_reference(const PreparedScene& prepared,
+                                const std::vector<ProbePoint>& points,
                                 const ReferenceSettings& settings) {
   if (settings.samples < 2)
     throw std::invalid_argument("the reference needs at least 2 samples per point");
@@ -92,10 +93,12 @@ ReferenceResult trace_reference(const PreparedScene& prepared, const std::vector
     std::size_t point, begin, end;
   };
   std::size_t round_index = 0;
-  const auto run_round = [&](const std::vector<std::size_t>& from, const std::vector<std::size_t>& to) {
+  const auto run_round = [&](const std::vector<std::size_t>& from,
+                             const std::vector<std::size_t>& to) {
     std::vector<Block> work;
     for (std::size_t p = 0; p < points.size(); ++p)
-      for (std::size_t b = from[p]; b < to[p]; b += per_block) work.push_back({p, b, std::min(to[p], b + per_block)});
+      for (std::size_t b = from[p]; b < to[p]; b += per_block)
+        work.push_back({p, b, std::min(to[p], b + per_block)});
     std::vector<RunningStats> block_stats(work.size(), RunningStats(stats_columns));
     // Chunks between progress reports (about 100 per round).
     const std::size_t chunk = std::max<std::size_t>(16, (work.size() + 99) / 100);
@@ -103,36 +106,40 @@ ReferenceResult trace_reference(const PreparedScene& prepared, const std::vector
       const std::size_t last = std::min(work.size(), first + chunk);
       tbb::parallel_for(tbb::blocked_range<std::size_t>(first, last, 1),
                         [&](const tbb::blocked_range<std::size_t>& range) {
-        PathScratch scratch;
-        std::vector<double> values(stats_columns);
-        for (std::size_t item = range.begin(); item != range.end(); ++item) {
-          const Block& w = work[item];
-          const ProbePoint& p = points[w.point];
-          for (std::size_t sample = w.begin; sample < w.end; ++sample) {
-            PathRng rng(settings.seed, w.point, sample);
-            std::fill(values.begin(), values.end(), 0.0);
-            estimator.trace(p.position, p.normal, rng, scratch, std::span<double>(values.data(), columns));
-            double total = 0.0;
-            for (std::size_t c = 0; c < columns; ++c) total += values[c];
-            values[columns] = total;
-            block_stats[item].add(values);
-          }
-        }
-      });
+                          PathScratch scratch;
+                          std::vector<double> values(stats_columns);
+                          for (std::size_t item = range.begin(); item != range.end(); ++item) {
+                            const Block& w = work[item];
+                            const ProbePoint& p = points[w.point];
+                            for (std::size_t sample = w.begin; sample < w.end; ++sample) {
+                              PathRng rng(settings.seed, w.point, sample);
+                              std::fill(values.begin(), values.end(), 0.0);
+                              estimator.trace(p.position, p.normal, rng, scratch,
+                                              std::span<double>(values.data(), columns));
+                              double total = 0.0;
+                              for (std::size_t c = 0; c < columns; ++c) total += values[c];
+                              values[columns] = total;
+                              block_stats[item].add(values);
+                            }
+                          }
+                        });
       if (settings.progress) {
         ProgressEvent e;
         e.phase = (round_index == 0 ? "reference " : "reference (more paths where noisy) ") +
-                  std::to_string(work[last - 1].point + 1) + "/" + std::to_string(points.size()) + " points";
+                  std::to_string(work[last - 1].point + 1) + "/" + std::to_string(points.size()) +
+                  " points";
         e.iteration = static_cast<int>(round_index);
         e.elapsed_s = elapsed_s();
         settings.progress(e);
       }
     }
-    for (std::size_t item = 0; item < work.size(); ++item) point_stats[work[item].point].merge(block_stats[item]);
+    for (std::size_t item = 0; item < work.size(); ++item)
+      point_stats[work[item].point].merge(block_stats[item]);
     ++round_index;
   };
 
-  std::vector<std::size_t> from(points.size(), 0), to(points.size(), static_cast<std::size_t>(settings.samples));
+  std::vector<std::size_t> from(points.size(), 0),
+      to(points.size(), static_cast<std::size_t>(settings.samples));
   run_round(from, to);
   // Adaptive rounds: a point whose relative standard error of E_total is above the target
   // gets the paths σ ∝ 1/√N says it needs (+10%), up to max_samples.
@@ -145,7 +152,8 @@ ReferenceResult trace_reference(const PreparedScene& prepared, const std::vector
       const double relative = mean > 0.0 ? point_stats[p].standard_error(columns) / mean : 0.0;
       if (relative <= settings.target_relative_error || to[p] >= cap) continue;
       const double ratio = relative / settings.target_relative_error;
-      const auto wanted = static_cast<std::size_t>(std::ceil(1.1 * ratio * ratio * static_cast<double>(to[p])));
+      const auto wanted =
+          static_cast<std::size_t>(std::ceil(1.1 * ratio * ratio * static_cast<double>(to[p])));
       to[p] = std::min(cap, ((wanted + per_block - 1) / per_block) * per_block);
       any = any || to[p] > from[p];
     }

@@ -1,6 +1,6 @@
 #pragma once
-// The path-traced illuminance reference (docs/maintainer/reference.md): Monte Carlo illuminance at probe
-// points, per emitting layer, with a standard error for every value; independent of any mesh,
+// The path-traced illuminance reference (docs/maintainer/reference.md): Monte Carlo illuminance at
+// probe points, per emitting layer, with a standard error for every value; independent of any mesh,
 // the ground truth the interaction-mesh solver and the HR baseline are measured against.
 #include <cstdint>
 #include <string>
@@ -30,11 +30,11 @@ struct ReferenceSettings {
 };
 
 struct ReferenceResult {
-  std::vector<int> layers;                         // columns: emitting layers, in layer order
+  std::vector<int> layers;  // columns: emitting layers, in layer order
   std::vector<std::string> layer_names;
-  std::vector<double> total_lux, total_stderr_lux;  // per point
+  std::vector<double> total_lux, total_stderr_lux;   // per point
   std::vector<std::vector<double>> lux, stderr_lux;  // [point][column]
-  std::vector<std::uint64_t> point_paths;  // paths traced per point
+  std::vector<std::uint64_t> point_paths;            // paths traced per point
   std::uint64_t paths = 0;
   std::uint64_t rays_cast = 0;
   double wall_s = 0.0;
@@ -48,7 +48,8 @@ std::vector<int> reference_layers(const PreparedScene& prepared);
 // Traces settings.samples paths from every point (light arriving on the side its unit normal
 // faces). The standard error is that of the mean of independent paths: √(s² / N).
 // Throws std::invalid_argument for samples < 2 or samples_per_block < 1.
-ReferenceResult trace_reference(const PreparedScene& prepared, const std::vector<ProbePoint>& points,
+ReferenceResult trace_reference(const PreparedScene& prepared,
+                                const std::vector<ProbePoint>& points,
                                 const ReferenceSettings& settings);
 
 }  // namespace imrad

@@ -62,8 +62,8 @@ int SunPatchSampler::entries(const Vec3& y, const Vec3& d, double t_near,
   return count;
 }
 
-double SunPatchSampler::area_density(const Vec3& y, const Vec3& n_y, const Vec3& d,
-                                     double t_near, std::vector<double>& hits) const {
+double SunPatchSampler::area_density(const Vec3& y, const Vec3& n_y, const Vec3& d, double t_near,
+                                     std::vector<double>& hits) const {
   const double cos_y = n_y.dot(d);
   if (!(cos_y > 0.0)) return 0.0;
   const double beam = beam_area_m2(d);

@@ -1,6 +1,6 @@
 #pragma once
-// The sun's patches for the path-traced reference (docs/maintainer/reference.md): for one direction d
-// inside the sun's disc, the parallel beam entering through the portals is sampled uniformly in
+// The sun's patches for the path-traced reference (docs/maintainer/reference.md): for one direction
+// d inside the sun's disc, the parallel beam entering through the portals is sampled uniformly in
 // its cross-section (a portal piece chosen ∝ A_w |n_w·d|, a uniform point on it); traced along
 // −d into the room, the beam's first hits are the sunlit points. A point y with normal n_y is
 // reached with area density (entries) · (n_y·d) / Σ A_w |n_w·d|, since dA_y (n_y·d) = dA_w

@@ -33,7 +33,8 @@ MultiBlockResult grid_multiblock(const ImState& state, const std::vector<GridRes
   result.field_data.scene = state.prepared().scene().name;
   result.field_data.iteration = state.stats().iterations;
   result.field_data.convergence_ratio = state.stats().convergence_ratio;
-  for (const Layer& l : state.prepared().scene().layers) result.field_data.layer_names.push_back(l.name);
+  for (const Layer& l : state.prepared().scene().layers)
+    result.field_data.layer_names.push_back(l.name);
   for (const GridResult& g : grids) {
     PolygonMeshBlock block;
     block.name = g.name;

@@ -10,7 +10,9 @@
 namespace imrad {
 namespace {
 
-std::string band_suffix(double nm) { return band_array_suffix(nm); }
+std::string band_suffix(double nm) {
+  return band_array_suffix(nm);
+}
 
 }  // namespace
 
@@ -29,7 +31,9 @@ ResultFieldData result_field_data(const PreparedScene& scene, const Stats& stats
 
 namespace {
 
-ResultFieldData field_data(const ImState& state) { return result_field_data(state.prepared(), state.stats()); }
+ResultFieldData field_data(const ImState& state) {
+  return result_field_data(state.prepared(), state.stats());
+}
 
 NamedArray& array(std::vector<NamedArray>& arrays, const std::string& name, bool integer = false) {
   for (NamedArray& a : arrays)
@@ -63,7 +67,8 @@ double daylight_factor_reference_lux(const PreparedScene& scene) {
 }
 
 MultiBlockResult build_result(const ImState& state) {
-  if (state.surface_solution()) return state.surface_solution()->result_blocks(state.prepared(), state.stats());
+  if (state.surface_solution())
+    return state.surface_solution()->result_blocks(state.prepared(), state.stats());
   const double df_reference_lux = daylight_factor_reference_lux(state.prepared());
   const Scene& scene = state.prepared().scene();
   const std::vector<int> emitters = emitting_layers(state);
@@ -96,7 +101,8 @@ MultiBlockResult build_result(const ImState& state) {
           for (std::size_t k = 0; k < emitters.size(); ++k) {
             const std::span<const double> vals(
                 leaf.values.data() + (k * leaf.polygon.size() + v) * nb, nb);
-            array(block.point_arrays, "E_" + scene.layers[static_cast<std::size_t>(emitters[k])].name)
+            array(block.point_arrays,
+                  "E_" + scene.layers[static_cast<std::size_t>(emitters[k])].name)
                 .values.push_back(photometric_value(vals, weights));
             for (std::size_t b = 0; b < nb; ++b) total[b] += vals[b];
           }
@@ -106,7 +112,8 @@ MultiBlockResult build_result(const ImState& state) {
             exitance[b] = r.reflectance[b] * total[b] + r.exitance_lm_m2[b];
           array(block.point_arrays, "E_total").values.push_back(total_lux);
           if (df_reference_lux > 0.0)
-            array(block.point_arrays, "DF_percent").values.push_back(100.0 * total_lux / df_reference_lux);
+            array(block.point_arrays, "DF_percent")
+                .values.push_back(100.0 * total_lux / df_reference_lux);
           // Luminance of a Lambertian surface seen by an eye: exitance / π.
           array(block.point_arrays, "L_cd_m2")
               .values.push_back(photometric_value(exitance, weights) / std::numbers::pi);
@@ -134,7 +141,8 @@ MultiBlockResult build_result(const ImState& state) {
 }
 
 MultiBlockResult build_interaction_mesh_result(const ImState& state) {
-  if (state.surface_solution()) return state.surface_solution()->mesh_blocks(state.prepared(), state.stats());
+  if (state.surface_solution())
+    return state.surface_solution()->mesh_blocks(state.prepared(), state.stats());
   const Scene& scene = state.prepared().scene();
   const auto& weights = state.prepared().photopic_weights();
   MultiBlockResult result;
@@ -155,7 +163,8 @@ MultiBlockResult build_interaction_mesh_result(const ImState& state) {
           block.connectivity.push_back(base + static_cast<int>(v));
           const auto vals = m->vertex_values(ids[v]);
           std::vector<double> bands(vals.begin(), vals.end());
-          array(block.point_arrays, "E_" + name).values.push_back(photometric_value(bands, weights));
+          array(block.point_arrays, "E_" + name)
+              .values.push_back(photometric_value(bands, weights));
         }
         block.cell_offsets.push_back(static_cast<int>(block.connectivity.size()));
         const auto& node = m->node(leaf);
@@ -169,7 +178,8 @@ MultiBlockResult build_interaction_mesh_result(const ImState& state) {
     if (block.cell_offsets.size() == 1) {
       // No leaves: keep the arrays present so readers find every name.
       array(block.point_arrays, "E_" + name);
-      for (const char* n : {"surface_id", "layer_id", "depth", "samples"}) array(block.cell_arrays, n, true);
+      for (const char* n : {"surface_id", "layer_id", "depth", "samples"})
+        array(block.cell_arrays, n, true);
       array(block.cell_arrays, "area_m2");
     }
     result.blocks.push_back(std::move(block));
@@ -195,8 +205,9 @@ ProbeResult probe(const ImState& state, const std::vector<ProbePoint>& points) {
     const ProbePoint& p = points[i];
     for (std::size_t k = 0; k < layers.size(); ++k) {
       CullCounters cull;
-      EmitterIlluminance source(sets[k], state.prepared().bands(), p.normal, {}, -1, state.prepared().rays(),
-                                state.prepared().visibility(), state.gather(), cull);
+      EmitterIlluminance source(sets[k], state.prepared().bands(), p.normal, {}, -1,
+                                state.prepared().rays(), state.prepared().visibility(),
+                                state.gather(), cull);
       std::vector<double> out(nb);
       source.evaluate(std::span<const Vec3>(&p.position, 1), out);
       result.lux[i][k] = photometric_value(out, state.prepared().photopic_weights());

@@ -31,9 +31,9 @@ struct ProbePoint {
 };
 
 struct ProbeResult {
-  std::vector<std::string> layer_names;       // emitting layers
-  std::vector<std::vector<double>> lux;       // lux[point][layer]
-  std::vector<double> total_lux;              // per point
+  std::vector<std::string> layer_names;  // emitting layers
+  std::vector<std::vector<double>> lux;  // lux[point][layer]
+  std::vector<double> total_lux;         // per point
 };
 
 // Illuminance at arbitrary points, per emitting layer, gathered from the current state:

@@ -29,9 +29,9 @@ struct Material {
 // One planar input polygon (one OBJ face, one `polygon` entry, one box face). Front = the side
 // from which the vertices run counter-clockwise.
 struct InputSurface {
-  int id = 0;                                    // index in Scene::surfaces
-  std::vector<Vec3> vertices;                    // as given (after transform), planar
-  Vec3 normal = Vec3::UnitZ();                   // unit, front side
+  int id = 0;                   // index in Scene::surfaces
+  std::vector<Vec3> vertices;   // as given (after transform), planar
+  Vec3 normal = Vec3::UnitZ();  // unit, front side
   double area_m2 = 0.0;
   std::vector<std::vector<Vec3>> convex_pieces;  // CCW about `normal`; their union = the surface
   int layer = 0;                                 // index in Scene::layers
@@ -46,12 +46,12 @@ struct Layer {
 struct Luminaire {
   std::string name;
   int layer = 0;
-  PhotometricData photometry;  // loaded and checked by io; intensities before `lumens`
+  PhotometricData photometry;     // loaded and checked by io; intensities before `lumens`
   std::string photometry_source;  // file path or "isotropic"/"lambertian", for messages
   Vec3 position = Vec3::Zero();
-  Vec3 aim = -Vec3::UnitZ();      // unit, direction of γ = 0
+  Vec3 aim = -Vec3::UnitZ();  // unit, direction of γ = 0
   double spin_deg = 0.0;
-  std::optional<double> lumens;   // rescale the distribution to this total flux
+  std::optional<double> lumens;     // rescale the distribution to this total flux
   std::string spectrum_name = "E";  // "A", "D65", "E" or "custom"
   std::vector<double> spectrum;     // per band relative values (filled for every kind)
 };

@@ -26,8 +26,9 @@ EmitterSet direct_emitter_set(const PreparedScene& scene, int l, SkyViewCache* s
   tbb::parallel_for(std::size_t{0}, layer.surfaces.size(), [&](std::size_t k) {
     const ReceiverSurface& r = scene.receivers()[static_cast<std::size_t>(layer.surfaces[k])];
     if (r.removed || !r.emits()) return;
-    auto tree = std::make_shared<EmitterSurfaceTree>(build_emitter_tree(
-        r.surface_id, r.normal, r.pieces, {}, r.reflectance, r.exitance_lm_m2, scene.photopic_weights()));
+    auto tree = std::make_shared<EmitterSurfaceTree>(
+        build_emitter_tree(r.surface_id, r.normal, r.pieces, {}, r.reflectance, r.exitance_lm_m2,
+                           scene.photopic_weights()));
     if (tree->flux_lm > 0.0) trees[k] = std::move(tree);
   });
   for (auto& t : trees)

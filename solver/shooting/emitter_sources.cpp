@@ -1,6 +1,5 @@
 #include "solver/shooting/emitter_sources.hpp"
 
-
 #include "solver/geometry/polygon_split.hpp"
 #include "solver/kernels/polygon_form_factor.hpp"
 
@@ -37,12 +36,14 @@ EmitterIlluminance::EmitterIlluminance(const EmitterSet& set, int bands, const V
   const double tol = visibility.ray_epsilon_m;
   // Behind a wall: every segment between the two crosses one blocker (the room next door).
   const auto occluded = [&](const std::vector<Polygon>& emitter) {
-    return occluders != nullptr && !receiver_pieces.empty() && occluders->separates_all(emitter, receiver_pieces);
+    return occluders != nullptr && !receiver_pieces.empty() &&
+           occluders->separates_all(emitter, receiver_pieces);
   };
   for (const LuminaireEmitter* l : set.luminaires) {
     if (!receiver_pieces.empty()) {
       // The luminaire behind the receiver's plane: the receiver faces away.
-      if (all_behind({Polygon{l->luminaire.position}}, receiver_pieces.front().front(), normal, tol)) {
+      if (all_behind({Polygon{l->luminaire.position}}, receiver_pieces.front().front(), normal,
+                     tol)) {
         ++cull.facing_away;
         continue;
       }
@@ -74,8 +75,10 @@ EmitterIlluminance::EmitterIlluminance(const EmitterSet& set, int bands, const V
     bool sees_a_portal = false;
     for (const PortalOpening& p : *natural_.portals) {
       const bool receiver_inside = !all_behind(receiver_pieces, p.polygon.front(), p.normal, tol);
-      const bool portal_in_front = !all_behind({p.polygon}, receiver_pieces.front().front(), normal, tol);
-      sees_a_portal = sees_a_portal || (receiver_inside && portal_in_front && !occluded({p.polygon}));
+      const bool portal_in_front =
+          !all_behind({p.polygon}, receiver_pieces.front().front(), normal, tol);
+      sees_a_portal =
+          sees_a_portal || (receiver_inside && portal_in_front && !occluded({p.polygon}));
     }
     if (!sees_a_portal) {
       natural_.part = NaturalPart::none;
@@ -83,8 +86,8 @@ EmitterIlluminance::EmitterIlluminance(const EmitterSet& set, int bands, const V
     }
   }
   // A receiver's sky view is kept per point (a probe's, exclude_surface −1, is not).
-  if (natural_.part == NaturalPart::sky && natural_.sky_views != nullptr && natural_.portals != nullptr &&
-      !natural_.portals->empty() && exclude_surface >= 0)
+  if (natural_.part == NaturalPart::sky && natural_.sky_views != nullptr &&
+      natural_.portals != nullptr && !natural_.portals->empty() && exclude_surface >= 0)
     sky_view_shard_ = &natural_.sky_views->shard(exclude_surface);
   for (const auto& tree : set.surfaces) {
     if (tree->surface_id == exclude_surface && exclude_surface >= 0) continue;
@@ -119,7 +122,8 @@ void EmitterIlluminance::only_through(const ObjectShadowCaster& rays) {
   receiver.min().array() -= margin_m;
   receiver.max().array() += margin_m;
   std::erase_if(luminaires_, [&](const LuminaireEmitter* l) {
-    return !boxes.segments_between_meet(Box3(l->luminaire.position, l->luminaire.position), receiver);
+    return !boxes.segments_between_meet(Box3(l->luminaire.position, l->luminaire.position),
+                                        receiver);
   });
   std::erase_if(surfaces_, [&](const EmitterSurfaceTree* t) {
     Box3 emitter;
@@ -140,7 +144,8 @@ void EmitterIlluminance::gather_surface(const EmitterSurfaceTree& tree, const Ve
     const EmitterTreeNode& node = tree.nodes[static_cast<std::size_t>(stack_.back())];
     stack_.pop_back();
     if (node.abs_exitance_lm_m2 <= 0.0) continue;
-    if (through_rays_ != nullptr && !segments_meet_any(node.polygon, point, through_rays_->boxes())) continue;
+    if (through_rays_ != nullptr && !segments_meet_any(node.polygon, point, through_rays_->boxes()))
+      continue;
     const Vec3 to_node = node.centroid - point;
     const double distance = to_node.norm();
     const bool far = node.diameter_m < gather_.far_ratio * distance;
@@ -163,15 +168,16 @@ void EmitterIlluminance::gather_surface(const EmitterSurfaceTree& tree, const Ve
       if (rays_.occluded(ray)) continue;
     } else if (tree.luminous || node.vertex_exitance_bands.empty()) {
       if (through_rays_ == nullptr) {
-        ff = visible_form_factor(point, normal_, node.polygon, tree.normal, rays_, visibility_, counters_);
+        ff = visible_form_factor(point, normal_, node.polygon, tree.normal, rays_, visibility_,
+                                 counters_);
         if (ff <= 0.0) continue;
       } else {
         // Its splits follow the rays' answers: the light the object cuts is the difference of
         // the gathers without and with it, each split as a whole gather would split it.
-        ff = visible_form_factor(point, normal_, node.polygon, tree.normal, through_rays_->rest(), visibility_,
-                                 counters_) -
-             visible_form_factor(point, normal_, node.polygon, tree.normal, through_rays_->with_object(),
-                                 visibility_, counters_);
+        ff = visible_form_factor(point, normal_, node.polygon, tree.normal, through_rays_->rest(),
+                                 visibility_, counters_) -
+             visible_form_factor(point, normal_, node.polygon, tree.normal,
+                                 through_rays_->with_object(), visibility_, counters_);
         if (ff == 0.0) continue;
       }
     } else {
@@ -202,7 +208,9 @@ void EmitterIlluminance::gather_near_leaf(const EmitterSurfaceTree& tree,
     pieces.pop_back();
     // A gather through an object: a piece none of whose segments to the point meet its boxes
     // sends nothing through it, nor do its halves.
-    if (through_rays_ != nullptr && !segments_meet_any(piece.polygon, point, through_rays_->boxes())) continue;
+    if (through_rays_ != nullptr &&
+        !segments_meet_any(piece.polygon, point, through_rays_->boxes()))
+      continue;
     const Vec3 c = polygon_centroid(piece.polygon);
     const Vec3 to_piece = c - point;
     const double distance = to_piece.norm();
@@ -251,10 +259,11 @@ void EmitterIlluminance::evaluate(std::span<const Vec3> points, std::span<double
     for (std::size_t i = 0; i < points.size(); ++i) {
       const SkyViewCache::Key key{points[i], normal_};
       const auto it = sky_view_shard_->views.find(key);
-      const std::vector<SkyViewPiece>* view = it != sky_view_shard_->views.end() ? &it->second : nullptr;
+      const std::vector<SkyViewPiece>* view =
+          it != sky_view_shard_->views.end() ? &it->second : nullptr;
       if (view == nullptr) {
-        portal_sky_view(points[i], normal_, rays_, natural_.sky_sampling, *natural_.portals, sky_counters_,
-                        sky_view_);
+        portal_sky_view(points[i], normal_, rays_, natural_.sky_sampling, *natural_.portals,
+                        sky_counters_, sky_view_);
         view = natural_.sky_views->record(*sky_view_shard_, key, sky_view_);
         if (view == nullptr) view = &sky_view_;  // past the budget: not kept
       }

@@ -106,7 +106,7 @@ class EmitterIlluminance final : public PointIlluminance {
   std::vector<SkyViewPiece> sky_view_;
   std::vector<std::int32_t> stack_;
   const ObjectShadowCaster* through_rays_ = nullptr;  // null: a whole gather
-  Box3 receiver_box_;  // empty for a probe
+  Box3 receiver_box_;                                 // empty for a probe
 };
 
 }  // namespace imrad

@@ -8,9 +8,10 @@ namespace imrad {
 namespace {
 
 // Meshes [0, positive) add, the rest subtract.
-EmitterSurfaceTree build_tree(int surface_id, const Vec3& normal, const std::vector<Polygon>& pieces,
-                              const std::vector<const InteractionMesh*>& meshes, std::size_t positive,
-                              const std::vector<double>& reflectance,
+EmitterSurfaceTree build_tree(int surface_id, const Vec3& normal,
+                              const std::vector<Polygon>& pieces,
+                              const std::vector<const InteractionMesh*>& meshes,
+                              std::size_t positive, const std::vector<double>& reflectance,
                               const std::vector<double>& emitted_exitance,
                               const std::vector<double>& weights, DeltaPart part) {
   const int bands = static_cast<int>(weights.size());
@@ -68,9 +69,11 @@ EmitterSurfaceTree build_tree(int surface_id, const Vec3& normal, const std::vec
       const double area = a.area_m2 + c.area_m2;
       for (std::size_t b = 0; b < nb; ++b)
         e.exitance_bands[b] =
-            area > 0.0 ? (a.exitance_bands[b] * a.area_m2 + c.exitance_bands[b] * c.area_m2) / area : 0.0;
+            area > 0.0 ? (a.exitance_bands[b] * a.area_m2 + c.exitance_bands[b] * c.area_m2) / area
+                       : 0.0;
       e.abs_exitance_lm_m2 =
-          area > 0.0 ? (a.abs_exitance_lm_m2 * a.area_m2 + c.abs_exitance_lm_m2 * c.area_m2) / area : 0.0;
+          area > 0.0 ? (a.abs_exitance_lm_m2 * a.area_m2 + c.abs_exitance_lm_m2 * c.area_m2) / area
+                     : 0.0;
     }
     for (std::size_t b = 0; b < nb; ++b) e.exitance_lm_m2 += weights[b] * e.exitance_bands[b];
   }
@@ -93,8 +96,8 @@ EmitterSurfaceTree build_emitter_tree(int surface_id, const Vec3& normal,
                                       const std::vector<double>& reflectance,
                                       const std::vector<double>& emitted_exitance,
                                       const std::vector<double>& weights) {
-  return build_tree(surface_id, normal, pieces, incoming, incoming.size(), reflectance, emitted_exitance,
-                    weights, DeltaPart::whole);
+  return build_tree(surface_id, normal, pieces, incoming, incoming.size(), reflectance,
+                    emitted_exitance, weights, DeltaPart::whole);
 }
 
 EmitterSurfaceTree build_emitter_delta_tree(int surface_id, const Vec3& normal,
@@ -106,8 +109,8 @@ EmitterSurfaceTree build_emitter_delta_tree(int surface_id, const Vec3& normal,
   std::vector<const InteractionMesh*> meshes = incoming;
   meshes.insert(meshes.end(), residual.begin(), residual.end());
   const std::vector<double> no_emission(weights.size(), 0.0);
-  return build_tree(surface_id, normal, pieces, meshes, incoming.size(), reflectance, no_emission, weights,
-                    part);
+  return build_tree(surface_id, normal, pieces, meshes, incoming.size(), reflectance, no_emission,
+                    weights, part);
 }
 
 void scale_exitance(EmitterSurfaceTree& tree, double factor) {

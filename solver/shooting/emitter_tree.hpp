@@ -30,10 +30,10 @@ struct EmitterSurfaceTree {
   std::vector<Polygon> pieces;
   std::vector<EmitterTreeNode> nodes;  // roots first
   std::size_t root_count = 0;
-  bool luminous = false;              // emits by itself: visibility always by subdivision
-  bool signed_exitance = false;       // a change of exitance (delta shot): M may be negative
-  double flux_lm = 0.0;               // photometric ∫ M dA
-  double abs_flux_lm = 0.0;           // ∫ Σ_b w_b |M_b| dA
+  bool luminous = false;         // emits by itself: visibility always by subdivision
+  bool signed_exitance = false;  // a change of exitance (delta shot): M may be negative
+  double flux_lm = 0.0;          // photometric ∫ M dA
+  double abs_flux_lm = 0.0;      // ∫ Σ_b w_b |M_b| dA
   std::vector<double> flux_bands;
 };
 

@@ -33,7 +33,8 @@ EscapeEstimate estimate_escape(const EmitterSurfaceTree& tree, const RayCaster& 
     out.rays += batch.size();
     int escaped = 0;
     for (std::uint8_t x : blocked) escaped += x ? 0 : 1;
-    out.escaped_lm += leaf.exitance_lm_m2 * leaf.area_m2 * escaped / static_cast<double>(batch.size());
+    out.escaped_lm +=
+        leaf.exitance_lm_m2 * leaf.area_m2 * escaped / static_cast<double>(batch.size());
   }
   return out;
 }

@@ -21,7 +21,8 @@ void ImState::resize_tables(std::size_t old_layers, std::size_t old_surfaces) {
   const std::size_t surfaces = prepared_.receivers().size();
   std::vector<double> residues(layers_.size() * surfaces, 0.0);
   for (std::size_t l = 0; l < old_layers; ++l)
-    for (std::size_t s = 0; s < old_surfaces; ++s) residues[l * surfaces + s] = residues_[l * old_surfaces + s];
+    for (std::size_t s = 0; s < old_surfaces; ++s)
+      residues[l * surfaces + s] = residues_[l * old_surfaces + s];
   residues_ = std::move(residues);
   meshes_.resize(layers_.size());
   residual_.resize(layers_.size());
@@ -30,13 +31,16 @@ void ImState::resize_tables(std::size_t old_layers, std::size_t old_surfaces) {
 }
 
 void ImState::set_keep_sky_views(bool keep) {
-  if (!keep) sky_views_.reset();
-  else if (!sky_views_) sky_views_ = std::make_unique<SkyViewCache>();
+  if (!keep)
+    sky_views_.reset();
+  else if (!sky_views_)
+    sky_views_ = std::make_unique<SkyViewCache>();
 }
 
 void ImState::set_sky(const SkySpec& spec) {
   for (std::size_t l = 0; l < layers_.size(); ++l)
-    if (prepared_.layer(static_cast<int>(l)).natural != NaturalPart::none) layers_[l].sources_shot = false;
+    if (prepared_.layer(static_cast<int>(l)).natural != NaturalPart::none)
+      layers_[l].sources_shot = false;
   prepared_.set_sky(spec);
   prepared_.report(stats_);
 }
@@ -85,7 +89,8 @@ void ImState::remove_layer(int l) {
 
 std::vector<const InteractionMesh*> ImState::incoming_meshes(int surface) const {
   std::vector<const InteractionMesh*> out;
-  for (std::size_t l = 0; l < layers_.size(); ++l) out.push_back(mesh(static_cast<int>(l), surface));
+  for (std::size_t l = 0; l < layers_.size(); ++l)
+    out.push_back(mesh(static_cast<int>(l), surface));
   return out;
 }
 
@@ -93,7 +98,9 @@ EmitterSet ImState::emitter_set(int l, bool with_reflection) const {
   return emitter_set_from(l, with_reflection, meshes_);
 }
 
-EmitterSet ImState::last_shot_emitter_set(int l) const { return emitter_set_from(l, true, residual_); }
+EmitterSet ImState::last_shot_emitter_set(int l) const {
+  return emitter_set_from(l, true, residual_);
+}
 
 EmitterSet ImState::emitter_set_from(int l, bool with_reflection, const MeshGrid& reflected) const {
   const LayerSources& layer = prepared_.layer(l);
@@ -111,10 +118,11 @@ EmitterSet ImState::emitter_set_from(int l, bool with_reflection, const MeshGrid
     if (!reflecting && !r.emits()) return;
     std::vector<const InteractionMesh*> incoming;
     if (reflecting)
-      for (std::size_t e = 0; e < layers_.size(); ++e) incoming.push_back(at(reflected, static_cast<int>(e), r.surface_id).get());
-    auto tree = std::make_shared<EmitterSurfaceTree>(build_emitter_tree(
-        r.surface_id, r.normal, r.pieces, incoming, r.reflectance, r.exitance_lm_m2,
-        prepared_.photopic_weights()));
+      for (std::size_t e = 0; e < layers_.size(); ++e)
+        incoming.push_back(at(reflected, static_cast<int>(e), r.surface_id).get());
+    auto tree = std::make_shared<EmitterSurfaceTree>(
+        build_emitter_tree(r.surface_id, r.normal, r.pieces, incoming, r.reflectance,
+                           r.exitance_lm_m2, prepared_.photopic_weights()));
     if (tree->flux_lm > 0.0) trees[k] = std::move(tree);
   });
   for (auto& t : trees)
@@ -138,8 +146,9 @@ EmitterSet ImState::delta_emitter_set(int l, DeltaPart part) const {
       residual.push_back(residual_mesh(static_cast<int>(e), r.surface_id));
     }
     if (incoming.empty()) return;
-    auto tree = std::make_shared<EmitterSurfaceTree>(build_emitter_delta_tree(
-        r.surface_id, r.normal, r.pieces, incoming, residual, r.reflectance, prepared_.photopic_weights(), part));
+    auto tree = std::make_shared<EmitterSurfaceTree>(
+        build_emitter_delta_tree(r.surface_id, r.normal, r.pieces, incoming, residual,
+                                 r.reflectance, prepared_.photopic_weights(), part));
     if (tree->abs_flux_lm > 0.0) trees[k] = std::move(tree);
   });
   for (auto& t : trees)
@@ -150,7 +159,8 @@ EmitterSet ImState::delta_emitter_set(int l, DeltaPart part) const {
 void ImState::copy_meshes_into_residual(int surface) {
   for (std::size_t l = 0; l < layers_.size(); ++l) {
     const InteractionMesh* m = mesh(static_cast<int>(l), surface);
-    at(residual_, static_cast<int>(l), surface) = m ? std::make_unique<InteractionMesh>(*m) : nullptr;
+    at(residual_, static_cast<int>(l), surface) =
+        m ? std::make_unique<InteractionMesh>(*m) : nullptr;
   }
 }
 

@@ -20,10 +20,10 @@ namespace imrad {
 
 // What the shooting loop knows of a layer.
 struct LayerRecord {
-  bool sources_shot = false;             // its own emission has been shot once
+  bool sources_shot = false;  // its own emission has been shot once
   int shots = 0;
-  double last_threshold = 0.0;           // refinement threshold of its latest shot
-  double sent_flux_lm = 0.0;             // flux it sent in its latest shot
+  double last_threshold = 0.0;  // refinement threshold of its latest shot
+  double sent_flux_lm = 0.0;    // flux it sent in its latest shot
   // What IM(l,·) received before and after EnergyConservation rescaled it (photometric lm,
   // signed), over its latest whole shot and the delta shots since, and Σ |before|: the ratio
   // is the scale of the meshes, applied to the patches a partial re-shoot recomputes.

@@ -98,8 +98,8 @@ double reshoot_receivers(ImState& state, int l, const std::vector<char>& flagged
   const auto& receivers = state.prepared().receivers();
   const Rebuild rebuild{l, unchanged};
   // At the final threshold, as a whole re-shoot of a change is.
-  std::vector<ReceiverOutcome> outcomes =
-      build_meshes(state, last.scaled, state.prepared().settings().relative_error, {}, flagged, &rebuild);
+  std::vector<ReceiverOutcome> outcomes = build_meshes(
+      state, last.scaled, state.prepared().settings().relative_error, {}, flagged, &rebuild);
   for (std::size_t i = 0; i < receivers.size(); ++i)
     if (flagged[i]) state.set_mesh(l, receivers[i].surface_id, std::move(outcomes[i].mesh));
   balance_and_refresh(state, l, last.sent, flagged, conservation);
@@ -126,8 +126,8 @@ double reshoot_difference(ImState& state, int l, const std::vector<char>& flagge
     differential[i] = flagged[i] && !built_whole ? 1 : 0;
     if (const InteractionMesh* m = state.mesh(l, receivers[i].surface_id);
         m && receivers[i].area_m2 > 0.0)
-      floors[i] =
-          std::abs(weighted_flux_lm(*m, ones, state.prepared().photopic_weights())) / receivers[i].area_m2;
+      floors[i] = std::abs(weighted_flux_lm(*m, ones, state.prepared().photopic_weights())) /
+                  receivers[i].area_m2;
   }
   std::vector<std::unique_ptr<InteractionMesh>> sums(receivers.size());
   for (const ObjectChange& change : changes) {

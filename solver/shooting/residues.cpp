@@ -13,8 +13,9 @@ namespace {
 
 // The union leaf's ρ|IM − RM| and ρ(IM − RM), vertex means times area (the rule of
 // for_each_union_leaf with flux-corrected values), from `values` = [mesh][vertex][band].
-void add_leaf(const Polygon& polygon, std::span<const double> values, const std::vector<double>& rho,
-              const std::vector<double>& weights, ResidualFlux& out) {
+void add_leaf(const Polygon& polygon, std::span<const double> values,
+              const std::vector<double>& rho, const std::vector<double>& weights,
+              ResidualFlux& out) {
   const std::size_t nv = polygon.size();
   const std::size_t nb = weights.size();
   double abs_sum = 0.0, signed_sum = 0.0;
@@ -30,11 +31,15 @@ void add_leaf(const Polygon& polygon, std::span<const double> values, const std:
 }
 
 ResidualFlux residual_flux_by_union(const InteractionMesh& im, const InteractionMesh& rm,
-                                    const ReceiverSurface& receiver, const std::vector<double>& weights) {
+                                    const ReceiverSurface& receiver,
+                                    const std::vector<double>& weights) {
   ResidualFlux out;
-  for_each_union_leaf(receiver.pieces, receiver.normal, {&im, &rm}, static_cast<int>(weights.size()),
-                      [&](const UnionLeaf& leaf) { add_leaf(leaf.polygon, leaf.values, receiver.reflectance, weights, out); },
-                      true);
+  for_each_union_leaf(
+      receiver.pieces, receiver.normal, {&im, &rm}, static_cast<int>(weights.size()),
+      [&](const UnionLeaf& leaf) {
+        add_leaf(leaf.polygon, leaf.values, receiver.reflectance, weights, out);
+      },
+      true);
   return out;
 }
 
@@ -57,8 +62,10 @@ struct PairWalk {
         std::array<std::size_t, 2> child = node;
         std::array<bool, 2> child_exact = exact;
         for (int k = 0; k < 2; ++k) {
-          if (split[k]) child[k] = static_cast<std::size_t>(meshes[k]->node(node[k]).first_child) + side;
-          else child_exact[k] = false;
+          if (split[k])
+            child[k] = static_cast<std::size_t>(meshes[k]->node(node[k]).first_child) + side;
+          else
+            child_exact[k] = false;
         }
         visit(child, child_exact);
       }
@@ -83,7 +90,8 @@ struct PairWalk {
         } else {
           m.interpolate(node[k], polygon[v], band_values);
         }
-        for (std::size_t b = 0; b < nb; ++b) values[(static_cast<std::size_t>(k) * nv + v) * nb + b] = factor * band_values[b];
+        for (std::size_t b = 0; b < nb; ++b)
+          values[(static_cast<std::size_t>(k) * nv + v) * nb + b] = factor * band_values[b];
       }
     }
     add_leaf(polygon, values, rho, weights, out);
@@ -117,7 +125,8 @@ ResidualFlux residual_flux(const InteractionMesh* im, const InteractionMesh* rm,
     return residual_flux_by_union(*im, *rm, receiver, weights);
   }
   PairWalk walk{{im, rm}, receiver.reflectance, weights, {}, {}, {}, {}};
-  for (std::size_t root = 0; root < im->root_count(); ++root) walk.visit({root, root}, {true, true});
+  for (std::size_t root = 0; root < im->root_count(); ++root)
+    walk.visit({root, root}, {true, true});
   return walk.out;
 }
 
@@ -132,10 +141,11 @@ void refresh(ImState& state, bool all, int emitter, int receivers_of) {
       const int ei = static_cast<int>(e);
       if (!all && ei != emitter && r.layer != receivers_of) continue;
       state.set_residue(ei, r.surface_id,
-                        r.active() ? residual_flux(state.mesh(ei, r.surface_id),
-                                                   state.residual_mesh(ei, r.surface_id), r, weights)
-                                         .absolute_lm
-                                   : 0.0);
+                        r.active()
+                            ? residual_flux(state.mesh(ei, r.surface_id),
+                                            state.residual_mesh(ei, r.surface_id), r, weights)
+                                  .absolute_lm
+                            : 0.0);
     }
   });
 }
@@ -145,6 +155,8 @@ void refresh(ImState& state, bool all, int emitter, int receivers_of) {
 void refresh_residues(ImState& state, int emitter, int receivers_of) {
   refresh(state, false, emitter, receivers_of);
 }
-void refresh_all_residues(ImState& state) { refresh(state, true, -1, -1); }
+void refresh_all_residues(ImState& state) {
+  refresh(state, true, -1, -1);
+}
 
 }  // namespace imrad

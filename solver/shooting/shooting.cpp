@@ -68,7 +68,8 @@ double shoot_layer(ImState& state, int l, double threshold,
   for (int s : state.sources(l).surfaces) state.copy_meshes_into_residual(s);
   const EmitterSet sources = state.emitter_set(l, true);
   double sent_lm = 0.0;
-  for (const LuminaireEmitter* e : sources.luminaires) sent_lm += e->luminaire.distribution.total_flux_lm();
+  for (const LuminaireEmitter* e : sources.luminaires)
+    sent_lm += e->luminaire.distribution.total_flux_lm();
   for (const auto& t : sources.surfaces) sent_lm += t->flux_lm;
 
   const auto& receivers = state.prepared().receivers();
@@ -95,7 +96,8 @@ double shoot_layer(ImState& state, int l, double threshold,
   return seconds_since(start);
 }
 
-double shoot_layer_delta(ImState& state, int l, double threshold, const EnergyConservation& conservation) {
+double shoot_layer_delta(ImState& state, int l, double threshold,
+                         const EnergyConservation& conservation) {
   const auto start = Clock::now();
   LayerRecord& layer = state.layer(l);
   // ρ Σ (IM − RM), taken before RM(·,R) ← IM(·,R) for R in l makes it zero.
@@ -110,7 +112,8 @@ double shoot_layer_delta(ImState& state, int l, double threshold, const EnergyCo
   // rescale of the net ΔM cannot restore (measured: 1.5 klm of a net 8.9 klm lost, of 64 klm
   // moved, after the sun went from 10° to 3°).
   if (std::abs(sent_lm) < 0.98 * sent_abs_lm)
-    parts = {state.delta_emitter_set(l, DeltaPart::positive), state.delta_emitter_set(l, DeltaPart::negative)};
+    parts = {state.delta_emitter_set(l, DeltaPart::positive),
+             state.delta_emitter_set(l, DeltaPart::negative)};
   for (int s : state.sources(l).surfaces) state.copy_meshes_into_residual(s);
 
   const auto& receivers = state.prepared().receivers();
@@ -120,7 +123,8 @@ double shoot_layer_delta(ImState& state, int l, double threshold, const EnergyCo
   // IM(l,R)'s mean illuminance, not to ΔIM's own (signed, often crossing zero) values.
   std::vector<double> floors(receivers.size(), 0.0);
   for (std::size_t i = 0; i < receivers.size(); ++i)
-    if (const InteractionMesh* m = state.mesh(l, receivers[i].surface_id); m && receivers[i].area_m2 > 0.0)
+    if (const InteractionMesh* m = state.mesh(l, receivers[i].surface_id);
+        m && receivers[i].area_m2 > 0.0)
       floors[i] = std::abs(weighted_flux_lm(*m, ones, weights)) / receivers[i].area_m2;
   // IM(l,R) + the parts' ΔIM; null where no part reached R (IM(l,R) stays as it is).
   std::vector<std::unique_ptr<InteractionMesh>> sums(receivers.size());
@@ -141,7 +145,8 @@ double shoot_layer_delta(ImState& state, int l, double threshold, const EnergyCo
     layer.abs_raw_received_lm += std::abs(raw_lm);
     tbb::parallel_for(std::size_t{0}, receivers.size(), [&](std::size_t i) {
       if (!outcomes[i].mesh) return;
-      const InteractionMesh* base = sums[i] ? sums[i].get() : state.mesh(l, receivers[i].surface_id);
+      const InteractionMesh* base =
+          sums[i] ? sums[i].get() : state.mesh(l, receivers[i].surface_id);
       sums[i] = base ? std::make_unique<InteractionMesh>(sum_meshes(*base, *outcomes[i].mesh))
                      : std::move(outcomes[i].mesh);
     });
@@ -169,8 +174,9 @@ bool layer_reaches(const ImState& state, int l, std::span<const int> surfaces, b
     // illuminance at the vertices and the criterion's samples of an unrefined mesh.
     const auto reaches = [&](const Vec3& normal, const std::vector<Polygon>& pieces) {
       CullCounters cull;
-      EmitterIlluminance source(sources, state.prepared().bands(), normal, pieces, r.surface_id, state.prepared().rays(),
-                                state.prepared().visibility(), state.gather(), cull, state.prepared().occluders());
+      EmitterIlluminance source(sources, state.prepared().bands(), normal, pieces, r.surface_id,
+                                state.prepared().rays(), state.prepared().visibility(),
+                                state.gather(), cull, state.prepared().occluders());
       if (source.nothing_reaches()) return false;
       LitRecorder recorder(source);
       MeshBuildCounters counters;
@@ -188,8 +194,9 @@ void solve(ImState& state, const ShootingOptions& options) {
   Stats& stats = state.stats();
   const double source_flux = state.prepared().total_source_flux_lm();
   auto ratio = [&] { return source_flux > 0.0 ? state.total_residue() / source_flux : 0.0; };
-  const double target = options.target_ratio > 0.0 ? std::min(settings.convergence, options.target_ratio)
-                                                   : settings.convergence;
+  const double target = options.target_ratio > 0.0
+                            ? std::min(settings.convergence, options.target_ratio)
+                            : settings.convergence;
 
   // A solve continues the iteration count of earlier ones (propagation after a change).
   int iteration = stats.iterations;
@@ -216,13 +223,15 @@ void solve(ImState& state, const ShootingOptions& options) {
       options.progress(e);
     }
     previous_ratio = stats.convergence_ratio;
-    if (options.on_step && options.every > 0 && iteration % options.every == 0) options.on_step(iteration);
+    if (options.on_step && options.every > 0 && iteration % options.every == 0)
+      options.on_step(iteration);
   };
 
   double best_ratio = 1e300;
   int since_best = 0;
-  double schedule = options.multigrid ? std::max(settings.relative_error, options.coarsest_threshold)
-                                      : settings.relative_error;
+  double schedule = options.multigrid
+                        ? std::max(settings.relative_error, options.coarsest_threshold)
+                        : settings.relative_error;
   stats.stop_reason = source_flux > 0.0 ? "converged" : "no_sources";
   while (source_flux > 0.0 && ratio() >= target) {
     if (iteration - first_iteration >= settings.max_iterations) {
@@ -235,9 +244,8 @@ void solve(ImState& state, const ShootingOptions& options) {
     const LayerSources& sources = state.sources(l);
     // Sources (direct light) always shoot at the requested threshold.
     schedule = std::min(schedule, multigrid_threshold(ratio(), settings, options));
-    const double threshold = !layer.sources_shot && sources.source_flux_lm > 0.0
-                                 ? settings.relative_error
-                                 : schedule;
+    const double threshold =
+        !layer.sources_shot && sources.source_flux_lm > 0.0 ? settings.relative_error : schedule;
     // A change's propagation: layers already at the final threshold send only the change.
     const bool delta = options.delta_shots && layer.shots > 0 && !sources.surfaces.empty() &&
                        sources.natural == NaturalPart::none &&
@@ -284,7 +292,8 @@ void solve(ImState& state, const ShootingOptions& options) {
   stats.wall_s["solve"] += seconds_since(start);
   update_mesh_stats(state);
   update_energy_stats(state);
-  if (options.on_step && (options.every <= 0 || iteration % options.every != 0)) options.on_step(iteration);
+  if (options.on_step && (options.every <= 0 || iteration % options.every != 0))
+    options.on_step(iteration);
 }
 
 void update_mesh_stats(ImState& state) {
@@ -292,7 +301,8 @@ void update_mesh_stats(ImState& state) {
   stats.patches = stats.leaf_patches = stats.sample_points = stats.interaction_meshes = 0;
   stats.per_layer.clear();
   stats.memory_bytes.patches = stats.memory_bytes.samples = stats.memory_bytes.meshes = 0;
-  stats.memory_bytes.sky_views = state.sky_views() != nullptr ? state.sky_views()->memory_bytes() : 0;
+  stats.memory_bytes.sky_views =
+      state.sky_views() != nullptr ? state.sky_views()->memory_bytes() : 0;
   for (std::size_t layer = 0; layer < state.layer_count(); ++layer)
     for (const ReceiverSurface& r : state.prepared().receivers()) {
       for (const InteractionMesh* m :
@@ -306,7 +316,8 @@ void update_mesh_stats(ImState& state) {
       if (m == nullptr) continue;
       auto& per = stats.per_layer[state.prepared().scene().layers[layer].name];
       per["shots"] = state.layer(static_cast<int>(layer)).shots;
-      per["source_flux_lm"] = state.sources(static_cast<int>(layer)).source_flux_lm;  // its own emission
+      per["source_flux_lm"] =
+          state.sources(static_cast<int>(layer)).source_flux_lm;  // its own emission
       per["patches"] += static_cast<double>(m->nodes().size());
       per["leaf_patches"] += static_cast<double>(m->leaf_count());
       per["sample_points"] += static_cast<double>(m->sample_points());
@@ -324,7 +335,8 @@ void update_energy_stats(ImState& state) {
   const auto& weights = state.prepared().photopic_weights();
   stats.energy_lm.clear();
   double absorbed = 0.0, received = 0.0, unshot = 0.0, sent = 0.0;
-  for (std::size_t l = 0; l < state.layer_count(); ++l) sent += state.layer(static_cast<int>(l)).sent_flux_lm;
+  for (std::size_t l = 0; l < state.layer_count(); ++l)
+    sent += state.layer(static_cast<int>(l)).sent_flux_lm;
   std::vector<double> absorbed_by_layer(state.layer_count(), 0.0);
   for (const ReceiverSurface& r : state.prepared().receivers()) {
     if (!r.active()) continue;
@@ -339,12 +351,14 @@ void update_energy_stats(ImState& state) {
         absorbed_by_layer[static_cast<std::size_t>(r.layer)] += a;
         received += weighted_flux_lm(*m, ones, weights);
       }
-      unshot += residual_flux(m, state.residual_mesh(static_cast<int>(e), r.surface_id), r, weights).signed_lm;
+      unshot += residual_flux(m, state.residual_mesh(static_cast<int>(e), r.surface_id), r, weights)
+                    .signed_lm;
     }
   }
   double emitted = 0.0;
   for (std::size_t l = 0; l < state.layer_count(); ++l)
-    if (state.layer(static_cast<int>(l)).sources_shot) emitted += state.sources(static_cast<int>(l)).source_flux_lm;
+    if (state.layer(static_cast<int>(l)).sources_shot)
+      emitted += state.sources(static_cast<int>(l)).source_flux_lm;
   stats.energy_lm["emitted"] = emitted;
   stats.energy_lm["absorbed"] = absorbed;
   // What the layers sent at their latest shots minus what the surfaces received from them:

@@ -94,7 +94,8 @@ double shoot_layer_delta(ImState& state, int l, double threshold,
 // shot's culling, then the layer's illuminance at the points of an unrefined mesh. With
 // `back_only`, only their backs (remove: a layer that lit only the back of a one-sided
 // surface has no mesh on it, yet shadowed what lay beyond).
-bool layer_reaches(const ImState& state, int l, std::span<const int> surfaces, bool back_only = false);
+bool layer_reaches(const ImState& state, int l, std::span<const int> surfaces,
+                   bool back_only = false);
 
 // Runs the loop to convergence (or max_iterations) and fills stats (iterations, ratio, wall
 // times, meshes, memory, energy).

@@ -25,8 +25,9 @@ std::vector<ReceiverOutcome> build_meshes(ImState& state, const EmitterSet& sour
     // segment meets its boxes.
     EmitterIlluminance source(
         sources, state.prepared().bands(), r.normal, r.pieces, r.surface_id,
-        through ? static_cast<const RayCaster&>(*through->rays) : state.prepared().rays(), state.prepared().visibility(),
-        state.gather(), out.cull, through ? through->occluders : state.prepared().occluders());
+        through ? static_cast<const RayCaster&>(*through->rays) : state.prepared().rays(),
+        state.prepared().visibility(), state.gather(), out.cull,
+        through ? through->occluders : state.prepared().occluders());
     if (through) source.only_through(*through->rays);
     if (source.nothing_reaches()) return;
     RefinementSettings refinement = shared_refinement;
@@ -79,18 +80,19 @@ double outcomes_flux_lm(const ImState& state, const std::vector<ReceiverOutcome>
   const std::vector<double> ones(static_cast<std::size_t>(state.prepared().bands()), 1.0);
   double received = 0.0;
   for (const ReceiverOutcome& out : outcomes)
-    if (out.mesh) received += weighted_flux_lm(*out.mesh, ones, state.prepared().photopic_weights());
+    if (out.mesh)
+      received += weighted_flux_lm(*out.mesh, ones, state.prepared().photopic_weights());
   return received;
 }
 
-double balance_factor(ImState& state, const EmitterSet& sources, double sent_lm,
-                      double received_lm, const EnergyConservation& conservation) {
+double balance_factor(ImState& state, const EmitterSet& sources, double sent_lm, double received_lm,
+                      const EnergyConservation& conservation) {
   Stats& stats = state.stats();
   std::vector<EscapeEstimate> escapes(sources.surfaces.size());
   tbb::parallel_for(std::size_t{0}, sources.surfaces.size(), [&](std::size_t k) {
-    escapes[k] =
-        estimate_escape(*sources.surfaces[k], state.prepared().rays(), state.prepared().visibility().ray_epsilon_m,
-                        100.0 * state.prepared().scene_diameter_m(), conservation.rays_per_leaf);
+    escapes[k] = estimate_escape(
+        *sources.surfaces[k], state.prepared().rays(), state.prepared().visibility().ray_epsilon_m,
+        100.0 * state.prepared().scene_diameter_m(), conservation.rays_per_leaf);
   });
   double escaped = 0.0, sent_abs = 0.0;
   for (const EscapeEstimate& e : escapes) {
@@ -120,7 +122,8 @@ double conserve_energy(ImState& state, const EmitterSet& sources, double sent_lm
   if (factor != 1.0)
     for (ReceiverOutcome& out : outcomes)
       if (out.mesh)
-        out.mesh->scale(std::vector<double>(static_cast<std::size_t>(state.prepared().bands()), factor));
+        out.mesh->scale(
+            std::vector<double>(static_cast<std::size_t>(state.prepared().bands()), factor));
   return factor;
 }
 

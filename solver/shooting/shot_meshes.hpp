@@ -9,8 +9,8 @@
 #include "solver/mesh/mesh_builder.hpp"
 #include "solver/raycast/object_shadow_caster.hpp"
 #include "solver/shooting/emitter_sources.hpp"
-#include "solver/shooting/shooting.hpp"
 #include "solver/shooting/im_state.hpp"
+#include "solver/shooting/shooting.hpp"
 
 namespace imrad {
 
@@ -57,8 +57,8 @@ double outcomes_flux_lm(const ImState& state, const std::vector<ReceiverOutcome>
 // escaped (EnergyConservation); 1 when refused. A delta shot's quantities are signed: its sent
 // flux must not be a near-cancellation (a sun patch gone here, come there), where the ratio
 // means nothing.
-double balance_factor(ImState& state, const EmitterSet& sources, double sent_lm,
-                      double received_lm, const EnergyConservation& conservation);
+double balance_factor(ImState& state, const EmitterSet& sources, double sent_lm, double received_lm,
+                      const EnergyConservation& conservation);
 
 // Rescales a reflected shot's meshes by balance_factor. Returns the factor applied.
 double conserve_energy(ImState& state, const EmitterSet& sources, double sent_lm,

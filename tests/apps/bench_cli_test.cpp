@@ -30,7 +30,8 @@ std::vector<std::vector<std::string>> read_rows(const std::filesystem::path& pat
   return rows;
 }
 
-std::string column(const std::vector<std::vector<std::string>>& rows, std::size_t row, const std::string& name) {
+std::string column(const std::vector<std::vector<std::string>>& rows, std::size_t row,
+                   const std::string& name) {
   for (std::size_t c = 0; c < rows[0].size(); ++c)
     if (rows[0][c] == name) return rows.at(row).at(c);
   return "(no column " + name + ")";
@@ -39,9 +40,10 @@ std::string column(const std::vector<std::vector<std::string>>& rows, std::size_
 TEST(BenchCli, SweepsBothMethodsAgainstTheReference) {
   const auto dir = scratch_dir("bench_sweep");
   const std::string out = (dir / "b").string();
-  auto r = run_imrad("bench '" + kScene + "' -o '" + out +
-                         "' --thresholds 0.32,0.04 --samples 256 --surface-points 60 --no-plot --quiet",
-                     dir);
+  auto r =
+      run_imrad("bench '" + kScene + "' -o '" + out +
+                    "' --thresholds 0.32,0.04 --samples 256 --surface-points 60 --no-plot --quiet",
+                dir);
   ASSERT_EQ(r.status, 0) << r.err;
   const auto rows = read_rows(dir / "b" / "bench.csv");
   ASSERT_EQ(rows.size(), 5u);  // header + im × 2 + hr × 2
@@ -59,7 +61,8 @@ TEST(BenchCli, SweepsBothMethodsAgainstTheReference) {
   EXPECT_GT(std::stod(column(rows, 3, "links")), 0.0);  // HR counts its links
   EXPECT_EQ(std::stod(column(rows, 1, "links")), 0.0);
   // Finer threshold: more patches, and IM's error falls.
-  EXPECT_LT(std::stod(column(rows, 2, "surface_rms_pct")), std::stod(column(rows, 1, "surface_rms_pct")));
+  EXPECT_LT(std::stod(column(rows, 2, "surface_rms_pct")),
+            std::stod(column(rows, 1, "surface_rms_pct")));
   EXPECT_GT(std::stod(column(rows, 2, "patches")), std::stod(column(rows, 1, "patches")));
   const std::string summary = read_file(dir / "b" / "bench_summary.txt");
   EXPECT_NE(summary.find("Results at threshold"), std::string::npos) << summary;
@@ -74,9 +77,11 @@ TEST(BenchCli, SweepsBothMethodsAgainstTheReference) {
 
 TEST(BenchCli, BadOptionsExitTwoWithOneLine) {
   const auto dir = scratch_dir("bench_errors");
-  auto r = run_imrad("bench '" + kScene + "' -o '" + (dir / "b").string() + "' --thresholds 0.1,2", dir);
+  auto r =
+      run_imrad("bench '" + kScene + "' -o '" + (dir / "b").string() + "' --thresholds 0.1,2", dir);
   EXPECT_EQ(r.status, 2);
-  EXPECT_EQ(r.err, "imrad: --thresholds: expected numbers in (0, 1) separated by commas, got '2'\n");
+  EXPECT_EQ(r.err,
+            "imrad: --thresholds: expected numbers in (0, 1) separated by commas, got '2'\n");
   r = run_imrad("bench '" + kScene + "' -o '" + (dir / "b").string() + "' --methods im,pt", dir);
   EXPECT_EQ(r.status, 2);
   EXPECT_EQ(r.err, "imrad: --methods: expected im and/or hr separated by commas, got 'pt'\n");

@@ -50,7 +50,8 @@ std::map<std::string, std::vector<double>> arrays_of(const std::filesystem::path
         if (array == nullptr) continue;
         std::vector<double>& v = out[block + "/" + array->GetName()];
         for (vtkIdType i = 0; i < array->GetNumberOfTuples(); ++i)
-          for (int c = 0; c < array->GetNumberOfComponents(); ++c) v.push_back(array->GetComponent(i, c));
+          for (int c = 0; c < array->GetNumberOfComponents(); ++c)
+            v.push_back(array->GetComponent(i, c));
       }
     std::vector<double>& points = out[block + "/points"];
     for (vtkIdType i = 0; i < grid->GetNumberOfPoints(); ++i) {
@@ -73,12 +74,14 @@ void expect_same_results(const std::filesystem::path& a, const std::filesystem::
       ASSERT_EQ(values.size(), other.size()) << name;
       // Equal up to 1e-9 relative: in fact bit for bit, the same computation on the same state.
       for (std::size_t i = 0; i < values.size(); ++i)
-        ASSERT_NEAR(values[i], other[i], 1e-9 * (1.0 + std::abs(values[i]))) << name << "[" << i << "]";
+        ASSERT_NEAR(values[i], other[i], 1e-9 * (1.0 + std::abs(values[i])))
+            << name << "[" << i << "]";
     }
   }
   const auto sa = nlohmann::json::parse(read_file(a / "stats.json"));
   const auto sb = nlohmann::json::parse(read_file(b / "stats.json"));
-  for (const char* key : {"iterations", "patches", "sample_points", "interaction_meshes", "convergence_ratio"})
+  for (const char* key :
+       {"iterations", "patches", "sample_points", "interaction_meshes", "convergence_ratio"})
     EXPECT_EQ(sa[key], sb[key]) << key;
   ASSERT_EQ(sa["changes"].size(), sb["changes"].size());
   for (std::size_t i = 0; i < sa["changes"].size(); ++i) {
@@ -110,42 +113,44 @@ TEST(ChangeCli, ChangesOnASavedStateEqualTheSceneWithThoseChanges) {
   const std::string c2 = R"({"op": "remove", "layer": "occluder"})";
   const std::string c3 = R"({"op": "lumens", "luminaire": "bulb", "lumens": 6000})";
   const auto state = dir / "occluder.state";
-  auto r = run_imrad("solve " + shell_quoted(kScene) + " -o " + shell_quoted(dir / "solved") + " --quiet --save-state " +
-                         shell_quoted(state),
+  auto r = run_imrad("solve " + shell_quoted(kScene) + " -o " + shell_quoted(dir / "solved") +
+                         " --quiet --save-state " + shell_quoted(state),
                      dir);
   ASSERT_EQ(r.status, 0) << r.err;
   ASSERT_TRUE(std::filesystem::exists(state));
 
   // Two changes in a row, the state saved over itself in between.
-  r = run_imrad("change " + shell_quoted(state) + " --op '" + c1 + "' -o " + shell_quoted(dir / "after1") +
-                    " --quiet --save-state " + shell_quoted(state),
+  r = run_imrad("change " + shell_quoted(state) + " --op '" + c1 + "' -o " +
+                    shell_quoted(dir / "after1") + " --quiet --save-state " + shell_quoted(state),
                 dir);
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_TRUE(r.err.empty()) << r.err;
-  r = run_imrad("change " + shell_quoted(state) + " --op '" + c2 + "' -o " + shell_quoted(dir / "after2") +
-                    " --quiet --threads 1 --save-state " + shell_quoted(dir / "after2.state"),
+  r = run_imrad("change " + shell_quoted(state) + " --op '" + c2 + "' -o " +
+                    shell_quoted(dir / "after2") + " --quiet --threads 1 --save-state " +
+                    shell_quoted(dir / "after2.state"),
                 dir);
   ASSERT_EQ(r.status, 0) << r.err;
   // A state saved by solve with changes continues as well.
-  r = run_imrad("solve " + shell_quoted(scene_with_changes(dir, "s12.json", {c1, c2})) + " -o " + shell_quoted(dir / "ref2") +
-                    " --quiet --save-state " + shell_quoted(dir / "ref2.state"),
+  r = run_imrad("solve " + shell_quoted(scene_with_changes(dir, "s12.json", {c1, c2})) + " -o " +
+                    shell_quoted(dir / "ref2") + " --quiet --save-state " +
+                    shell_quoted(dir / "ref2.state"),
                 dir);
   ASSERT_EQ(r.status, 0) << r.err;
-  r = run_imrad("change " + shell_quoted(dir / "after2.state") + " --op '" + c3 + "' -o " + shell_quoted(dir / "after3") +
-                    " --quiet",
+  r = run_imrad("change " + shell_quoted(dir / "after2.state") + " --op '" + c3 + "' -o " +
+                    shell_quoted(dir / "after3") + " --quiet",
                 dir);
   ASSERT_EQ(r.status, 0) << r.err;
-  r = run_imrad("change " + shell_quoted(dir / "ref2.state") + " --op '" + c3 + "' -o " + shell_quoted(dir / "after3_ref2") +
-                    " --quiet",
+  r = run_imrad("change " + shell_quoted(dir / "ref2.state") + " --op '" + c3 + "' -o " +
+                    shell_quoted(dir / "after3_ref2") + " --quiet",
                 dir);
   ASSERT_EQ(r.status, 0) << r.err;
 
-  r = run_imrad("solve " + shell_quoted(scene_with_changes(dir, "s1.json", {c1})) + " -o " + shell_quoted(dir / "ref1") +
-                    " --quiet",
+  r = run_imrad("solve " + shell_quoted(scene_with_changes(dir, "s1.json", {c1})) + " -o " +
+                    shell_quoted(dir / "ref1") + " --quiet",
                 dir);
   ASSERT_EQ(r.status, 0) << r.err;
-  r = run_imrad("solve " + shell_quoted(scene_with_changes(dir, "s123.json", {c1, c2, c3})) + " -o " +
-                    shell_quoted(dir / "ref3") + " --quiet",
+  r = run_imrad("solve " + shell_quoted(scene_with_changes(dir, "s123.json", {c1, c2, c3})) +
+                    " -o " + shell_quoted(dir / "ref3") + " --quiet",
                 dir);
   ASSERT_EQ(r.status, 0) << r.err;
 
@@ -156,44 +161,58 @@ TEST(ChangeCli, ChangesOnASavedStateEqualTheSceneWithThoseChanges) {
   // The change's own time series: one step.
   const std::string pvd = read_file(dir / "after1" / "solve.pvd");
   std::size_t steps = 0;
-  for (std::size_t at = pvd.find("<DataSet"); at != std::string::npos; at = pvd.find("<DataSet", at + 1)) ++steps;
+  for (std::size_t at = pvd.find("<DataSet"); at != std::string::npos;
+       at = pvd.find("<DataSet", at + 1))
+    ++steps;
   EXPECT_EQ(steps, 1u) << pvd;
   const auto stats = nlohmann::json::parse(read_file(dir / "after1" / "stats.json"));
   ASSERT_EQ(stats["changes"].size(), 1u);
   EXPECT_EQ(stats["changes"][0]["op"], "set_reflectance");
-  for (const char* key : {"correction_s", "propagation_s", "iterations"}) EXPECT_TRUE(stats["changes"][0].contains(key)) << key;
+  for (const char* key : {"correction_s", "propagation_s", "iterations"})
+    EXPECT_TRUE(stats["changes"][0].contains(key)) << key;
 }
 
 TEST(ChangeCli, BadInputExitsTwoWithOneLine) {
   const auto dir = scratch_dir("change_errors");
   const auto state = dir / "s.state";
-  auto r = run_imrad("solve " + shell_quoted(kScene) + " -o " + shell_quoted(dir / "solved") + " --quiet --save-state " +
-                         shell_quoted(state),
+  auto r = run_imrad("solve " + shell_quoted(kScene) + " -o " + shell_quoted(dir / "solved") +
+                         " --quiet --save-state " + shell_quoted(state),
                      dir);
   ASSERT_EQ(r.status, 0) << r.err;
-  r = run_imrad("change " + shell_quoted(state) + R"( --op '{"op": "set_reflectance", "layer": "walls", "value": 0.5}' -o )" +
+  r = run_imrad("change " + shell_quoted(state) +
+                    R"( --op '{"op": "set_reflectance", "layer": "walls", "value": 0.5}' -o )" +
                     shell_quoted(dir / "x"),
                 dir);
   EXPECT_EQ(r.status, 2);
-  EXPECT_EQ(r.err, "imrad: --op: /layer: no layer 'walls' at this point (layers: bulb, floor, occluder)\n");
-  r = run_imrad("change " + shell_quoted(state) + R"( --op '{"op": "set_reflectance"' -o )" + shell_quoted(dir / "x"), dir);
+  EXPECT_EQ(
+      r.err,
+      "imrad: --op: /layer: no layer 'walls' at this point (layers: bulb, floor, occluder)\n");
+  r = run_imrad("change " + shell_quoted(state) + R"( --op '{"op": "set_reflectance"' -o )" +
+                    shell_quoted(dir / "x"),
+                dir);
   EXPECT_EQ(r.status, 2);
   EXPECT_EQ(r.err.rfind("imrad: --op:1:", 0), 0u) << r.err;
   EXPECT_NE(r.err.find("invalid JSON"), std::string::npos) << r.err;
-  r = run_imrad("change " + shell_quoted(kScene) + R"( --op '{"op": "remove", "layer": "occluder"}' -o )" + shell_quoted(dir / "x"),
-                dir);
-  EXPECT_EQ(r.status, 2);
-  EXPECT_EQ(r.err, "imrad: " + kScene + ": not an imrad state file (written by imrad solve --save-state)\n");
-  // A removed layer cannot be changed later: the earlier changes are replayed for names.
-  r = run_imrad("change " + shell_quoted(state) + R"( --op '{"op": "remove", "layer": "occluder"}' -o )" +
-                    shell_quoted(dir / "removed") + " --quiet --save-state " + shell_quoted(state),
-                dir);
-  ASSERT_EQ(r.status, 0) << r.err;
-  r = run_imrad("change " + shell_quoted(state) + R"( --op '{"op": "set_reflectance", "layer": "occluder", "value": 0.1}' -o )" +
+  r = run_imrad("change " + shell_quoted(kScene) +
+                    R"( --op '{"op": "remove", "layer": "occluder"}' -o )" +
                     shell_quoted(dir / "x"),
                 dir);
   EXPECT_EQ(r.status, 2);
-  EXPECT_EQ(r.err, "imrad: --op: /layer: no layer 'occluder' at this point (layers: bulb, floor)\n");
+  EXPECT_EQ(r.err, "imrad: " + kScene +
+                       ": not an imrad state file (written by imrad solve --save-state)\n");
+  // A removed layer cannot be changed later: the earlier changes are replayed for names.
+  r = run_imrad("change " + shell_quoted(state) +
+                    R"( --op '{"op": "remove", "layer": "occluder"}' -o )" +
+                    shell_quoted(dir / "removed") + " --quiet --save-state " + shell_quoted(state),
+                dir);
+  ASSERT_EQ(r.status, 0) << r.err;
+  r = run_imrad("change " + shell_quoted(state) +
+                    R"( --op '{"op": "set_reflectance", "layer": "occluder", "value": 0.1}' -o )" +
+                    shell_quoted(dir / "x"),
+                dir);
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(r.err,
+            "imrad: --op: /layer: no layer 'occluder' at this point (layers: bulb, floor)\n");
   // Missing --op is a usage error.
   r = run_imrad("change " + shell_quoted(state) + " -o " + shell_quoted(dir / "x"), dir);
   EXPECT_EQ(r.status, 2);

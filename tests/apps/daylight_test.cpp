@@ -28,9 +28,10 @@ TEST(Daylight, OpenSceneSeesTheWholeSkyAndTheSun) {
             "ground_reflectance": 0.25}
   })");
   write_file(dir / "points.csv", "0,0,1,0,0,1\n0,0,1,0,0,-1\n");
-  const auto r = run_imrad("probe '" + (dir / "scene.json").string() + "' --points '" +
-                               (dir / "points.csv").string() + "' -o '" + (dir / "out.csv").string() + "'",
-                           dir);
+  const auto r =
+      run_imrad("probe '" + (dir / "scene.json").string() + "' --points '" +
+                    (dir / "points.csv").string() + "' -o '" + (dir / "out.csv").string() + "'",
+                dir);
   ASSERT_EQ(r.status, 0) << r.err;
   const auto csv = read_csv(dir / "out.csv");
   const double sun_h = 50000.0 * std::sin(35.0 * M_PI / 180.0);
@@ -86,9 +87,10 @@ TEST(Daylight, SkyComponentThroughAWindowMatchesTheFormFactor) {
   write_file(dir / "scene.json", daylit_box(true));
   // Horizontal points at sill height minus 0.1 m, in front of the window's middle and corner.
   write_file(dir / "points.csv", "2,1,0.8,0,0,1\n1,0.5,0.8,0,0,1\n2,2.5,0.8,0,0,1\n");
-  const auto r = run_imrad("probe '" + (dir / "scene.json").string() + "' --points '" +
-                               (dir / "points.csv").string() + "' -o '" + (dir / "out.csv").string() + "'",
-                           dir);
+  const auto r =
+      run_imrad("probe '" + (dir / "scene.json").string() + "' --points '" +
+                    (dir / "points.csv").string() + "' -o '" + (dir / "out.csv").string() + "'",
+                dir);
   ASSERT_EQ(r.status, 0) << r.err;
   const auto csv = read_csv(dir / "out.csv");
   const double pts[3][2] = {{2, 1}, {1, 0.5}, {2, 2.5}};
@@ -104,7 +106,8 @@ TEST(Daylight, SkyComponentThroughAWindowMatchesTheFormFactor) {
     };
     const double expected = 10000.0 * f(1, 3, 0.9 - 0.8, 2.2 - 0.8);
     // SPEC's 2% for sky components; the portal quadrature is exact to ~0.1%.
-    EXPECT_NEAR(csv.at(static_cast<std::size_t>(i), "E_sky"), expected, 0.02 * expected) << "point " << i;
+    EXPECT_NEAR(csv.at(static_cast<std::size_t>(i), "E_sky"), expected, 0.02 * expected)
+        << "point " << i;
   }
 }
 
@@ -121,7 +124,9 @@ TEST(Daylight, AClosedSceneSkipsTheSkyAltogether) {
     "luminaires": [{"name": "l", "layer": "lamp", "photometry": {"type": "isotropic", "candela": 100}, "position": [1,1,1]}],
     "sky": {"type": 12, "diffuse_horizontal_lux": 10000,
             "sun": {"altitude_deg": 30, "azimuth_deg": 180, "direct_normal_lux": 60000}}})");
-  const auto r = run_imrad("solve '" + (dir / "scene.json").string() + "' -o '" + (dir / "out").string() + "' --quiet", dir);
+  const auto r = run_imrad(
+      "solve '" + (dir / "scene.json").string() + "' -o '" + (dir / "out").string() + "' --quiet",
+      dir);
   ASSERT_EQ(r.status, 0) << r.err;
   const std::string stats = testing::read_file(dir / "out" / "stats.json");
   EXPECT_NE(stats.find("\"sky_closed_scene\": 1"), std::string::npos) << stats;
@@ -130,7 +135,9 @@ TEST(Daylight, AClosedSceneSkipsTheSkyAltogether) {
 TEST(Daylight, ReceiversThatSeeNoPortalGetNoSkyWork) {
   const auto dir = scratch_dir("daylight_cull");
   write_file(dir / "scene.json", daylit_box(true));
-  const auto r = run_imrad("solve '" + (dir / "scene.json").string() + "' -o '" + (dir / "out").string() + "' --quiet", dir);
+  const auto r = run_imrad(
+      "solve '" + (dir / "scene.json").string() + "' -o '" + (dir / "out").string() + "' --quiet",
+      dir);
   ASSERT_EQ(r.status, 0) << r.err;
   const std::string stats = testing::read_file(dir / "out" / "stats.json");
   // The four wall pieces around the window lie in the portal's plane: they see no portal
@@ -149,10 +156,13 @@ TEST(Daylight, OvercastDaylightFactorOnGridsAndSurfaces) {
   std::string scene = daylit_box(true);
   const std::string uniform = R"("type": "uniform")";
   scene.replace(scene.find(uniform), uniform.size(), R"("type": "cie-overcast")");
-  scene.insert(scene.rfind('}'), R"(, "grids": [{"name": "g", "origin": [1, 1, 0.85], "u": [2, 0, 0],
+  scene.insert(scene.rfind('}'),
+               R"(, "grids": [{"name": "g", "origin": [1, 1, 0.85], "u": [2, 0, 0],
       "v": [0, 1, 0], "nu": 3, "nv": 2, "normal": [0, 0, 1]}])");
   write_file(dir / "scene.json", scene);
-  const auto r = run_imrad("solve '" + (dir / "scene.json").string() + "' -o '" + (dir / "out").string() + "' --quiet", dir);
+  const auto r = run_imrad(
+      "solve '" + (dir / "scene.json").string() + "' -o '" + (dir / "out").string() + "' --quiet",
+      dir);
   ASSERT_EQ(r.status, 0) << r.err;
   const auto csv = read_csv(dir / "out" / "g.csv");
   ASSERT_EQ(csv.header.back(), "DF_percent");
@@ -160,7 +170,8 @@ TEST(Daylight, OvercastDaylightFactorOnGridsAndSurfaces) {
     EXPECT_NEAR(csv.at(i, "DF_percent"), 100.0 * csv.at(i, "E_total") / 10000.0, 1e-6);
     EXPECT_GT(csv.at(i, "DF_percent"), 0.1);
   }
-  EXPECT_NE(testing::read_file(dir / "out" / "result" / "0_room.vtu").find("DF_percent"), std::string::npos);
+  EXPECT_NE(testing::read_file(dir / "out" / "result" / "0_room.vtu").find("DF_percent"),
+            std::string::npos);
 }
 
 }  // namespace

@@ -29,9 +29,11 @@ TEST(Grids, CsvExrAndProbeAgree) {
     "solver": {"min_sample_distance": 0.1}
   })");
   const auto out = dir / "out";
-  auto r = run_imrad("solve '" + (dir / "scene.json").string() + "' -o '" + out.string() + "' --quiet", dir);
+  auto r = run_imrad(
+      "solve '" + (dir / "scene.json").string() + "' -o '" + out.string() + "' --quiet", dir);
   ASSERT_EQ(r.status, 0) << r.err;
-  for (const char* f : {"grids.vtm", "desk.csv", "desk.exr"}) EXPECT_TRUE(std::filesystem::exists(out / f)) << f;
+  for (const char* f : {"grids.vtm", "desk.csv", "desk.exr"})
+    EXPECT_TRUE(std::filesystem::exists(out / f)) << f;
 
   const auto csv = read_csv(out / "desk.csv");
   ASSERT_EQ(csv.rows.size(), 15u);
@@ -41,7 +43,8 @@ TEST(Grids, CsvExrAndProbeAgree) {
   EXPECT_NEAR(csv.at(1, "x") - csv.at(0, "x"), 0.5, 1e-9);
   EXPECT_NEAR(csv.at(5, "y") - csv.at(0, "y"), 0.5, 1e-9);
   for (std::size_t i = 0; i < csv.rows.size(); ++i) {
-    EXPECT_NEAR(csv.at(i, "E_total"), csv.at(i, "E_panel") + csv.at(i, "E_room"), 1e-6 * csv.at(i, "E_total"));
+    EXPECT_NEAR(csv.at(i, "E_total"), csv.at(i, "E_panel") + csv.at(i, "E_room"),
+                1e-6 * csv.at(i, "E_total"));
     EXPECT_GT(csv.at(i, "E_room"), 0.0);  // reflected light reaches the grid
     EXPECT_GT(csv.at(i, "E_panel"), csv.at(i, "E_room"));
   }
@@ -61,8 +64,9 @@ TEST(Grids, CsvExrAndProbeAgree) {
     pts += std::to_string(csv.at(i, "x")) + "," + std::to_string(csv.at(i, "y")) + "," +
            std::to_string(csv.at(i, "z")) + ",0,0,1\n";
   write_file(dir / "pts.csv", pts);
-  r = run_imrad("probe '" + (dir / "scene.json").string() + "' --points '" + (dir / "pts.csv").string() +
-                    "' -o '" + (dir / "probe.csv").string() + "' --quiet",
+  r = run_imrad("probe '" + (dir / "scene.json").string() + "' --points '" +
+                    (dir / "pts.csv").string() + "' -o '" + (dir / "probe.csv").string() +
+                    "' --quiet",
                 dir);
   ASSERT_EQ(r.status, 0) << r.err;
   const auto probe = read_csv(dir / "probe.csv");

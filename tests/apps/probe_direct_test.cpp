@@ -28,7 +28,8 @@ double corner_parallel(double a, double b, double c) {
          (2 * std::numbers::pi);
 }
 
-const char* kFloor = R"({"polygon": [[-5,-5,0],[5,-5,0],[5,5,0],[-5,5,0]], "layer": "floor", "material": "grey"})";
+const char* kFloor =
+    R"({"polygon": [[-5,-5,0],[5,-5,0],[5,5,0],[-5,5,0]], "layer": "floor", "material": "grey"})";
 
 TEST(ProbeDirect, IsotropicAndLambertianPointSources) {
   const auto dir = scratch_dir("probe_point");
@@ -42,16 +43,19 @@ TEST(ProbeDirect, IsotropicAndLambertianPointSources) {
        "position": [1, 1, 3], "aim": [0, 0, -1]}]
   })");
   std::string points = "x,y,z,nx,ny,nz\n";
-  const std::vector<std::array<double, 6>> pts = {
-      {0, 0, 0, 0, 0, 1}, {1.5, -0.5, 0, 0, 0, 1}, {-2, 3, 0, 0, 0, 1}, {0.5, 0.5, 1, 1, 0, 0},
-      {2, 1, 0.5, 0, 0, 1}};
+  const std::vector<std::array<double, 6>> pts = {{0, 0, 0, 0, 0, 1},
+                                                  {1.5, -0.5, 0, 0, 0, 1},
+                                                  {-2, 3, 0, 0, 0, 1},
+                                                  {0.5, 0.5, 1, 1, 0, 0},
+                                                  {2, 1, 0.5, 0, 0, 1}};
   for (const auto& p : pts)
-    points += std::to_string(p[0]) + "," + std::to_string(p[1]) + "," + std::to_string(p[2]) +
-              "," + std::to_string(p[3]) + "," + std::to_string(p[4]) + "," + std::to_string(p[5]) + "\n";
+    points += std::to_string(p[0]) + "," + std::to_string(p[1]) + "," + std::to_string(p[2]) + "," +
+              std::to_string(p[3]) + "," + std::to_string(p[4]) + "," + std::to_string(p[5]) + "\n";
   write_file(dir / "points.csv", points);
-  const auto r = run_imrad("probe '" + (dir / "scene.json").string() + "' --points '" +
-                               (dir / "points.csv").string() + "' -o '" + (dir / "out.csv").string() + "'",
-                           dir);
+  const auto r =
+      run_imrad("probe '" + (dir / "scene.json").string() + "' --points '" +
+                    (dir / "points.csv").string() + "' -o '" + (dir / "out.csv").string() + "'",
+                dir);
   ASSERT_EQ(r.status, 0) << r.err;
   const auto csv = read_csv(dir / "out.csv");
   ASSERT_EQ(csv.rows.size(), pts.size());
@@ -83,11 +87,11 @@ TEST(ProbeDirect, LuminousRectangleOntoParallelAndPerpendicularPlanes) {
   })");
   // Parallel: below the corner at depth 2 (closed form), below the centre (superposition),
   // and a point in the panel's own plane.
-  write_file(dir / "points.csv",
-             "0,0,0,0,0,1\n1,0.5,0,0,0,1\n1,0.5,1.5,0,0,1\n2.5,0.5,2,-1,0,0\n");
-  const auto r = run_imrad("probe '" + (dir / "scene.json").string() + "' --points '" +
-                               (dir / "points.csv").string() + "' -o '" + (dir / "out.csv").string() + "'",
-                           dir);
+  write_file(dir / "points.csv", "0,0,0,0,0,1\n1,0.5,0,0,0,1\n1,0.5,1.5,0,0,1\n2.5,0.5,2,-1,0,0\n");
+  const auto r =
+      run_imrad("probe '" + (dir / "scene.json").string() + "' --points '" +
+                    (dir / "points.csv").string() + "' -o '" + (dir / "out.csv").string() + "'",
+                dir);
   ASSERT_EQ(r.status, 0) << r.err;
   const auto csv = read_csv(dir / "out.csv");
   const double m = 3000.0;
@@ -109,9 +113,10 @@ TEST(ProbeDirect, PerpendicularPlaneClosedForm) {
       {"polygon": [[0,0,1],[0,1,1],[1,1,1],[1,0,1]], "layer": "panel", "material": "panel"}]
   })");
   write_file(dir / "points.csv", "0,0,0,1,0,0\n");
-  const auto r = run_imrad("probe '" + (dir / "scene.json").string() + "' --points '" +
-                               (dir / "points.csv").string() + "' -o '" + (dir / "out.csv").string() + "'",
-                           dir);
+  const auto r =
+      run_imrad("probe '" + (dir / "scene.json").string() + "' --points '" +
+                    (dir / "points.csv").string() + "' -o '" + (dir / "out.csv").string() + "'",
+                dir);
   ASSERT_EQ(r.status, 0) << r.err;
   const auto csv = read_csv(dir / "out.csv");
   // Closed form for a point below a corner of a perpendicular rectangle whose edge lies in the
@@ -134,9 +139,10 @@ TEST(ProbeDirect, OccluderUmbraIsDarkAndLitSideIsExact) {
                     "position": [0, 0, 2]}]
   })");
   write_file(dir / "points.csv", "0,0,0,0,0,1\n0.3,-0.4,0,0,0,1\n3,0,0,0,0,1\n");
-  const auto r = run_imrad("probe '" + (dir / "scene.json").string() + "' --points '" +
-                               (dir / "points.csv").string() + "' -o '" + (dir / "out.csv").string() + "'",
-                           dir);
+  const auto r =
+      run_imrad("probe '" + (dir / "scene.json").string() + "' --points '" +
+                    (dir / "points.csv").string() + "' -o '" + (dir / "out.csv").string() + "'",
+                dir);
   ASSERT_EQ(r.status, 0) << r.err;
   const auto csv = read_csv(dir / "out.csv");
   EXPECT_EQ(csv.at(0, "E_bulb"), 0.0);

@@ -43,7 +43,8 @@ const std::string kScene = std::string(IMRAD_SOURCE_DIR) + "/data/scenes/occlude
 
 TEST(Solve, OccluderSceneWritesReadableResults) {
   const auto dir = scratch_dir("solve_occ");
-  const auto r = run_imrad("solve '" + kScene + "' -o '" + (dir / "out").string() + "' --quiet", dir);
+  const auto r =
+      run_imrad("solve '" + kScene + "' -o '" + (dir / "out").string() + "' --quiet", dir);
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_TRUE(r.err.empty()) << r.err;  // --quiet
   const auto out = dir / "out";
@@ -112,9 +113,8 @@ TEST(Solve, OccluderSceneWritesReadableResults) {
 TEST(Solve, ResultDoesNotDependOnThreadCount) {
   const auto dir = scratch_dir("solve_threads");
   for (const char* t : {"1", "2"}) {
-    const auto r = run_imrad("solve '" + kScene + "' -o '" + (dir / t).string() +
-                                 "' --quiet --threads " + t,
-                             dir);
+    const auto r = run_imrad(
+        "solve '" + kScene + "' -o '" + (dir / t).string() + "' --quiet --threads " + t, dir);
     ASSERT_EQ(r.status, 0) << r.err;
   }
   auto a = read_vtm(dir / "1" / "result.vtm");
@@ -131,25 +131,30 @@ TEST(Solve, ResultDoesNotDependOnThreadCount) {
 
 TEST(Solve, BadInputExitsWithStatusTwoAndOneLine) {
   const auto dir = scratch_dir("solve_bad");
-  testing::write_file(dir / "bad.json", R"({"materials": {}, "geometry": [], "solver": {"relative_eror": 0.1}})");
-  auto r = run_imrad("solve '" + (dir / "bad.json").string() + "' -o '" + (dir / "o").string() + "'", dir);
+  testing::write_file(dir / "bad.json",
+                      R"({"materials": {}, "geometry": [], "solver": {"relative_eror": 0.1}})");
+  auto r = run_imrad(
+      "solve '" + (dir / "bad.json").string() + "' -o '" + (dir / "o").string() + "'", dir);
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.err.find("relative_eror"), std::string::npos) << r.err;
   EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
 
-  r = run_imrad("solve '" + (dir / "missing.json").string() + "' -o '" + (dir / "o").string() + "'", dir);
+  r = run_imrad("solve '" + (dir / "missing.json").string() + "' -o '" + (dir / "o").string() + "'",
+                dir);
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.err.find("missing.json"), std::string::npos) << r.err;
 
   r = run_imrad("solve", dir);
   EXPECT_EQ(r.status, 2);
 
-  r = run_imrad("probe '" + kScene + "' --points '" + (dir / "nope.csv").string() + "' -o x.csv", dir);
+  r = run_imrad("probe '" + kScene + "' --points '" + (dir / "nope.csv").string() + "' -o x.csv",
+                dir);
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.err.find("nope.csv"), std::string::npos) << r.err;
 
   testing::write_file(dir / "pts.csv", "0,0,0,0,0,1\n1,2,three,0,0,1\n");
-  r = run_imrad("probe '" + kScene + "' --points '" + (dir / "pts.csv").string() + "' -o x.csv", dir);
+  r = run_imrad("probe '" + kScene + "' --points '" + (dir / "pts.csv").string() + "' -o x.csv",
+                dir);
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.err.find("pts.csv:2"), std::string::npos) << r.err;
 }

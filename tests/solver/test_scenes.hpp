@@ -3,9 +3,9 @@
 #include <cmath>
 #include <numbers>
 
-#include "solver/raycast/ray_caster.hpp"
 #include "solver/geometry/polygon.hpp"
 #include "solver/photometry/intensity_distribution.hpp"
+#include "solver/raycast/ray_caster.hpp"
 #include "solver/scene/scene.hpp"
 
 namespace imrad::testing {
@@ -49,13 +49,12 @@ inline InputSurface make_surface(int id, const Polygon& polygon, int layer, int 
 // The six inward faces of [0,w]×[0,d]×[0,h], one layer per face when `layer_per_face`, else
 // one layer "box"; every face of material 0.
 inline void add_inward_box(Scene& scene, double w, double d, double h, bool layer_per_face) {
-  const std::vector<Polygon> faces = {
-      {Vec3(0, 0, 0), Vec3(w, 0, 0), Vec3(w, d, 0), Vec3(0, d, 0)},
-      {Vec3(0, 0, h), Vec3(0, d, h), Vec3(w, d, h), Vec3(w, 0, h)},
-      {Vec3(0, 0, 0), Vec3(0, 0, h), Vec3(w, 0, h), Vec3(w, 0, 0)},
-      {Vec3(0, d, 0), Vec3(w, d, 0), Vec3(w, d, h), Vec3(0, d, h)},
-      {Vec3(0, 0, 0), Vec3(0, d, 0), Vec3(0, d, h), Vec3(0, 0, h)},
-      {Vec3(w, 0, 0), Vec3(w, 0, h), Vec3(w, d, h), Vec3(w, d, 0)}};
+  const std::vector<Polygon> faces = {{Vec3(0, 0, 0), Vec3(w, 0, 0), Vec3(w, d, 0), Vec3(0, d, 0)},
+                                      {Vec3(0, 0, h), Vec3(0, d, h), Vec3(w, d, h), Vec3(w, 0, h)},
+                                      {Vec3(0, 0, 0), Vec3(0, 0, h), Vec3(w, 0, h), Vec3(w, 0, 0)},
+                                      {Vec3(0, d, 0), Vec3(w, d, 0), Vec3(w, d, h), Vec3(0, d, h)},
+                                      {Vec3(0, 0, 0), Vec3(0, d, 0), Vec3(0, d, h), Vec3(0, 0, h)},
+                                      {Vec3(w, 0, 0), Vec3(w, 0, h), Vec3(w, d, h), Vec3(w, d, 0)}};
   const char* names[] = {"floor", "ceiling", "wall_s", "wall_n", "wall_w", "wall_e"};
   for (std::size_t i = 0; i < faces.size(); ++i) {
     const std::string layer = layer_per_face ? names[i] : "box";

@@ -17,15 +17,18 @@ namespace {
 
 Scene office() {
   Scene scene = testing::grey_scene();
-  scene.materials = {Material{"wall", {0.5}, 0.0, false, 1.0}, Material{"wood", {0.4}, 0.0, false, 1.0}};
+  scene.materials = {Material{"wall", {0.5}, 0.0, false, 1.0},
+                     Material{"wood", {0.4}, 0.0, false, 1.0}};
   testing::add_inward_box(scene, 4.0, 3.0, 2.8, false);  // layer "box"
   // A table top (both faces, so it shadows the floor and is lit from above) in layer "table".
   scene.layers.push_back(Layer{"table"});
   const int table = static_cast<int>(scene.layers.size() - 1);
   scene.surfaces.push_back(testing::make_surface(static_cast<int>(scene.surfaces.size()),
-                                                 testing::rect_z(1.5, 1.0, 2.5, 2.0, 0.75, true), table, 1));
+                                                 testing::rect_z(1.5, 1.0, 2.5, 2.0, 0.75, true),
+                                                 table, 1));
   scene.surfaces.push_back(testing::make_surface(static_cast<int>(scene.surfaces.size()),
-                                                 testing::rect_z(1.5, 1.0, 2.5, 2.0, 0.749, false), table, 1));
+                                                 testing::rect_z(1.5, 1.0, 2.5, 2.0, 0.749, false),
+                                                 table, 1));
   testing::add_isotropic(scene, Vec3(2.0, 1.5, 2.5), 300.0, "lamp");
   testing::add_isotropic(scene, Vec3(0.8, 0.7, 2.4), 150.0, "lamp2");
   scene.solver.convergence = 2e-3;
@@ -37,7 +40,7 @@ std::vector<ProbePoint> probes() {
   for (int i = 0; i < 8; ++i)
     for (int j = 0; j < 6; ++j) {
       const double x = 0.25 + 3.5 * i / 7.0, y = 0.25 + 2.5 * j / 5.0;
-      p.push_back({Vec3(x, y, 0.001), Vec3::UnitZ()});       // floor
+      p.push_back({Vec3(x, y, 0.001), Vec3::UnitZ()});              // floor
       p.push_back({Vec3(x, 0.001, 0.2 + 0.4 * j), Vec3::UnitY()});  // south wall
     }
   return p;
@@ -55,7 +58,8 @@ void expect_matches_scratch(const Scene& before, const Scene& after, const Chang
   const double rms = rms_relative(probe(state, probes()), probe(scratch, probes()));
   EXPECT_LT(rms, 0.01) << op_name(change.op);
   if (expect_no_recompute) {
-    EXPECT_EQ(cs.meshes_recomputed, 0) << op_name(change.op);  // a scaling change recomputes no mesh
+    EXPECT_EQ(cs.meshes_recomputed, 0)
+        << op_name(change.op);  // a scaling change recomputes no mesh
     EXPECT_GT(cs.meshes_scaled, 0) << op_name(change.op);
   }
 }
@@ -99,7 +103,8 @@ Scene coloured_office() {
 
 // Σ over receivers and layers of ∫ IM(E,R) dA, per band (lm per band).
 std::vector<double> received_per_band(const ImState& state) {
-  std::vector<double> total(static_cast<std::size_t>(state.prepared().bands()), 0.0), flux(total.size());
+  std::vector<double> total(static_cast<std::size_t>(state.prepared().bands()), 0.0),
+      flux(total.size());
   for (std::size_t l = 0; l < state.layer_count(); ++l)
     for (const ReceiverSurface& r : state.prepared().receivers())
       if (const InteractionMesh* m = state.mesh(static_cast<int>(l), r.surface_id)) {
@@ -130,7 +135,8 @@ TEST(DynamicChanges, SetSpectrumScalesEachBandAndMatchesScratch) {
   // whole re-shoots land within 0.1%). Delta shots that missed their flux and were not
   // renormalised left 2–3% in each band. The change is not a small one.
   const std::vector<double> got = received_per_band(state), expected = received_per_band(scratch);
-  for (std::size_t b = 0; b < 3; ++b) EXPECT_NEAR(got[b], expected[b], 0.01 * expected[b]) << "band " << b;
+  for (std::size_t b = 0; b < 3; ++b)
+    EXPECT_NEAR(got[b], expected[b], 0.01 * expected[b]) << "band " << b;
   EXPECT_LT(got[0], 0.7 * was[0]);
   EXPECT_GT(got[2], 1.3 * was[2]);
 }
@@ -180,7 +186,8 @@ TEST(DynamicChanges, AimRecomputesAndMatchesScratch) {
   Scene after = before;
   after.luminaires[0].aim = Vec3(0.5, 0.0, -1.0).normalized();
   Change c;
-  c = Aim{"lamp", Vec3(after.luminaires[0].aim.x(), after.luminaires[0].aim.y(), after.luminaires[0].aim.z())};
+  c = Aim{"lamp", Vec3(after.luminaires[0].aim.x(), after.luminaires[0].aim.y(),
+                       after.luminaires[0].aim.z())};
   expect_matches_scratch(before, after, c, false);
 }
 
@@ -207,7 +214,8 @@ Change add_table_change() {
 // floor beyond: the lamp must re-shoot though the partition's meshes never showed it.
 TEST(DynamicChanges, RemoveReshootsALayerThatLitOnlyTheBackOfAOneSidedSurface) {
   Scene before = testing::grey_scene();
-  before.materials = {Material{"wall", {0.5}, 0.0, false, 1.0}, Material{"wood", {0.4}, 0.0, false, 1.0}};
+  before.materials = {Material{"wall", {0.5}, 0.0, false, 1.0},
+                      Material{"wood", {0.4}, 0.0, false, 1.0}};
   testing::add_inward_box(before, 4.0, 3.0, 2.8, false);  // layer "box"
   before.layers.push_back(Layer{"partition"});
   before.surfaces.push_back(testing::make_surface(
@@ -270,7 +278,8 @@ TEST(DynamicChanges, AddReshootsOnlyTheLayersThatReachIt) {
   Scene after = before;
   after.layers.push_back(Layer{"shelf"});
   after.surfaces.push_back(testing::make_surface(static_cast<int>(after.surfaces.size()),
-                                                 testing::rect_z(0.3, 0.3, 1.3, 1.0, 2.7, false), 2, 0));
+                                                 testing::rect_z(0.3, 0.3, 1.3, 1.0, 2.7, false), 2,
+                                                 0));
   Change c;
   c = AddSurfaces{"", {after.surfaces.back()}, after.layers, after.materials};
 
@@ -300,7 +309,8 @@ TEST(DynamicChanges, AddSparesTheLayersWhoseLightCannotGetThere) {
   for (int i = 0; i < 6; ++i) {
     Polygon moved = before.surfaces[static_cast<std::size_t>(i)].vertices;
     for (Vec3& v : moved) v.x() += 5.0;  // x in [5, 9]
-    before.surfaces.push_back(testing::make_surface(static_cast<int>(before.surfaces.size()), moved, box2, 0));
+    before.surfaces.push_back(
+        testing::make_surface(static_cast<int>(before.surfaces.size()), moved, box2, 0));
   }
   testing::add_isotropic(before, Vec3(2.0, 1.5, 2.5), 1.0, "lamp_a");
   before.luminaires.back().photometry = lambertian_photometry(400.0);
@@ -338,7 +348,7 @@ TEST(DynamicChanges, AddSparesTheLayersWhoseLightCannotGetThere) {
   EXPECT_EQ(state.layer(lamp_a).shots, lamp_a_shots);  // corrected, not re-shot whole
   EXPECT_EQ(state.layer(lamp_b).shots, lamp_b_shots);
   EXPECT_EQ(state.mesh(lamp_b, static_cast<int>(after.surfaces.size() - 1)), nullptr);
-  EXPECT_EQ(state.layer(box2).shots, box2_shots);       // nor in propagation: nothing changed there
+  EXPECT_EQ(state.layer(box2).shots, box2_shots);  // nor in propagation: nothing changed there
   EXPECT_GT(cs.meshes_recomputed, 0);
   ImState scratch(after, after.solver);
   solve(scratch, ShootingOptions{});
@@ -352,8 +362,10 @@ TEST(DynamicChanges, MoveRotatesAndTranslatesAndMatchesScratch) {
   Change c;
   c = MoveLayer{"table", Vec3(3.2, 0.0, 0.3), Vec3(0.0, 0.0, 90.0)};
   Scene after = office();
-  after.surfaces[6] = testing::make_surface(6, testing::rect_z(1.2, 1.5, 2.2, 2.5, 1.05, true), after.surfaces[6].layer, 1);
-  after.surfaces[7] = testing::make_surface(7, testing::rect_z(1.2, 1.5, 2.2, 2.5, 1.049, false), after.surfaces[7].layer, 1);
+  after.surfaces[6] = testing::make_surface(6, testing::rect_z(1.2, 1.5, 2.2, 2.5, 1.05, true),
+                                            after.surfaces[6].layer, 1);
+  after.surfaces[7] = testing::make_surface(7, testing::rect_z(1.2, 1.5, 2.2, 2.5, 1.049, false),
+                                            after.surfaces[7].layer, 1);
   expect_matches_scratch(before, after, c, false);
 }
 
@@ -389,7 +401,8 @@ TEST(DynamicChanges, ADimmedLuminaireKeepsItsFluxWhenItsPhotometryChanges) {
   swap = SetPhotometry{"lamp", "", lambertian_photometry(400.0)};
   apply_change(state, dim, ShootingOptions{});
   apply_change(state, swap, ShootingOptions{});
-  EXPECT_NEAR(state.sources(lamp).luminaires.at(0).luminaire.distribution.total_flux_lm(), 0.5 * flux, 1e-9 * flux);
+  EXPECT_NEAR(state.sources(lamp).luminaires.at(0).luminaire.distribution.total_flux_lm(),
+              0.5 * flux, 1e-9 * flux);
   Scene after = office();
   after.luminaires[0].photometry = lambertian_photometry(400.0);
   after.luminaires[0].lumens = 0.5 * flux;
@@ -452,7 +465,8 @@ TEST(DynamicChanges, EachCorrectionLeavesEveryResidueAsARecomputationGivesIt) {
     EXPECT_EQ(cs.iterations, 0) << op_name(c.op);
     std::vector<double> kept;
     for (std::size_t l = 0; l < state.layer_count(); ++l)
-      for (const ReceiverSurface& r : state.prepared().receivers()) kept.push_back(state.residue(static_cast<int>(l), r.surface_id));
+      for (const ReceiverSurface& r : state.prepared().receivers())
+        kept.push_back(state.residue(static_cast<int>(l), r.surface_id));
     refresh_all_residues(state);
     std::size_t k = 0;
     int nonzero = 0;
@@ -460,7 +474,8 @@ TEST(DynamicChanges, EachCorrectionLeavesEveryResidueAsARecomputationGivesIt) {
       for (const ReceiverSurface& r : state.prepared().receivers()) {
         const double expected = state.residue(static_cast<int>(l), r.surface_id);
         nonzero += expected > 0.0 ? 1 : 0;
-        EXPECT_NEAR(kept[k++], expected, 1e-9 * (1.0 + expected)) << op_name(c.op) << " layer " << l << " surface " << r.surface_id;
+        EXPECT_NEAR(kept[k++], expected, 1e-9 * (1.0 + expected))
+            << op_name(c.op) << " layer " << l << " surface " << r.surface_id;
       }
     EXPECT_GT(nonzero, 0) << op_name(c.op);
   }

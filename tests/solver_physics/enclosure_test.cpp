@@ -91,20 +91,23 @@ TEST(EnclosureBands, EachBandFollowsItsOwnReflectance) {
       if (const InteractionMesh* m = state.mesh(static_cast<int>(l), r.surface_id)) {
         std::vector<double> f(3);
         m->integrate(f);
-        for (int b = 0; b < 3; ++b) flux[static_cast<std::size_t>(b)] += f[static_cast<std::size_t>(b)];
+        for (int b = 0; b < 3; ++b)
+          flux[static_cast<std::size_t>(b)] += f[static_cast<std::size_t>(b)];
       }
   // A grey source has its photometric flux in every band (SPEC.md §2 spectrum). The stop
   // criterion is photometric, so the brightest band (ρ = 0.8) converges least: 1.5%.
   for (int b = 0; b < 3; ++b) {
     const double expected = phi / (area * (1 - rho[static_cast<std::size_t>(b)]));
-    EXPECT_NEAR(flux[static_cast<std::size_t>(b)] / area, expected, 0.015 * expected) << "band " << b;
+    EXPECT_NEAR(flux[static_cast<std::size_t>(b)] / area, expected, 0.015 * expected)
+        << "band " << b;
   }
 }
 
 TEST(Shooting, ResultDoesNotDependOnThreadCountOrStartingThreshold) {
   const Scene scene = box_scene(0.6, true);
   auto run = [&](int threads, double coarsest) {
-    tbb::global_control limit(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(threads));
+    tbb::global_control limit(tbb::global_control::max_allowed_parallelism,
+                              static_cast<std::size_t>(threads));
     ImState state(scene, scene.solver);
     ShootingOptions options;
     options.coarsest_threshold = coarsest;

@@ -11,9 +11,9 @@
 #include "solver/analysis/surface_points.hpp"
 #include "solver/hr/hr_solution.hpp"
 #include "solver/hr/hr_solver.hpp"
-#include "solver/shooting/im_state.hpp"
 #include "solver/kernels/polygon_form_factor.hpp"
 #include "solver/results/results_builder.hpp"
+#include "solver/shooting/im_state.hpp"
 #include "tests/solver/test_scenes.hpp"
 
 namespace imrad {
@@ -33,7 +33,7 @@ double perpendicular_common_edge(double W, double H) {
 }
 
 const Polygon kWall = {Vec3(0, 0, 0), Vec3(0, 0, 1), Vec3(1, 0, 1), Vec3(1, 0, 0)};  // faces +y
-const Polygon kFloor = testing::rect_z(0, 0, 1, 1, 0.0, true);                          // faces +z
+const Polygon kFloor = testing::rect_z(0, 0, 1, 1, 0.0, true);                       // faces +z
 
 Scene corner_scene(double epsilon) {
   Scene scene = testing::grey_scene();
@@ -58,17 +58,20 @@ struct CornerErrors {
 CornerErrors solve_corner(double epsilon) {
   const Scene scene = corner_scene(epsilon);
   ImState state(scene, scene.solver);
-  state.set_surface_solution(solve_hr(state.prepared(), hr_settings_from(scene.solver), {}, state.stats()));
+  state.set_surface_solution(
+      solve_hr(state.prepared(), hr_settings_from(scene.solver), {}, state.stats()));
   std::vector<SurfacePoint> points;
   constexpr int kLattice = 20;
   for (int i = 0; i < kLattice; ++i)
     for (int j = 0; j < kLattice; ++j)
-      points.push_back(SurfacePoint{ProbePoint{Vec3((i + 0.5) / kLattice, (j + 0.5) / kLattice, 0.0), Vec3::UnitZ()}, 1});
+      points.push_back(SurfacePoint{
+          ProbePoint{Vec3((i + 0.5) / kLattice, (j + 0.5) / kLattice, 0.0), Vec3::UnitZ()}, 1});
   const std::vector<double> values = result_values_at(build_result(state), points, "E_total");
   CornerErrors out;
   double sum2 = 0.0;
   for (std::size_t i = 0; i < points.size(); ++i) {
-    const double expected = kExitance_lm_m2 * point_polygon_form_factor(points[i].probe.position, Vec3::UnitZ(), kWall);
+    const double expected =
+        kExitance_lm_m2 * point_polygon_form_factor(points[i].probe.position, Vec3::UnitZ(), kWall);
     sum2 += std::pow((values[i] - expected) / expected, 2);
   }
   out.rms_relative = std::sqrt(sum2 / static_cast<double>(points.size()));
@@ -77,7 +80,8 @@ CornerErrors solve_corner(double epsilon) {
   const HrHierarchy& h = solution->data().hierarchy;
   for (std::size_t n = 0; n < h.size(); ++n) {
     const HrNode& node = h.node(static_cast<std::int32_t>(n));
-    if (node.leaf() && node.surface == 1) out.mean_lux += node.area_m2 * h.irradiance(static_cast<std::int32_t>(n))[0];
+    if (node.leaf() && node.surface == 1)
+      out.mean_lux += node.area_m2 * h.irradiance(static_cast<std::int32_t>(n))[0];
   }
   return out;
 }

@@ -29,7 +29,8 @@ double leaf_flux_lm(const ImState& state, const std::vector<int>& surfaces = {})
   for (std::size_t n = 0; n < h.size(); ++n) {
     const HrNode& node = h.node(static_cast<std::int32_t>(n));
     if (!node.leaf()) continue;
-    if (!surfaces.empty() && std::find(surfaces.begin(), surfaces.end(), node.surface) == surfaces.end())
+    if (!surfaces.empty() &&
+        std::find(surfaces.begin(), surfaces.end(), node.surface) == surfaces.end())
       continue;
     flux += node.area_m2 * h.irradiance(static_cast<std::int32_t>(n))[0];
   }
@@ -71,7 +72,8 @@ TEST_P(HrEnclosure, AreaMeanIlluminanceIsFluxOverAbsorption) {
   // bounds the stratified-sample integration of E over the leaves).
   double direct_lm = 0.0;
   for (const HrSourceLink& link : hr_data(state).source_links)
-    direct_lm += hr_data(state).hierarchy.node(link.receiver).area_m2 * static_cast<double>(link.irradiance[0]);
+    direct_lm += hr_data(state).hierarchy.node(link.receiver).area_m2 *
+                 static_cast<double>(link.irradiance[0]);
   EXPECT_NEAR(direct_lm, phi, 0.002 * phi);
 }
 
@@ -88,7 +90,8 @@ TEST(HrFacingPlates, MeanIlluminanceIsExitanceTimesFormFactor) {
   scene.solver.min_sample_distance = 0.02;
   scene.solver.relative_error = 0.002;
   ImState state(scene, scene.solver);
-  state.set_surface_solution(solve_hr(state.prepared(), hr_settings_from(scene.solver), {}, state.stats()));
+  state.set_surface_solution(
+      solve_hr(state.prepared(), hr_settings_from(scene.solver), {}, state.stats()));
   const double expected = 1000.0 * testing::parallel_plates(1, 1, 1);  // F = 0.19982
   // Point-to-polygon form factors at the leaves' quadrature points are exact; their area mean
   // converges as the leaves shrink (midpoint rule, O(h²)): measured +0.013% at ε = 0.2%,
@@ -112,7 +115,8 @@ TEST(HrRefinement, SmallerThresholdMakesMoreLinksAndSmallerError) {
   for (const double epsilon : {0.2, 0.01}) {
     scene.solver.relative_error = epsilon;
     ImState state(scene, scene.solver);
-    state.set_surface_solution(solve_hr(state.prepared(), hr_settings_from(scene.solver), {}, state.stats()));
+    state.set_surface_solution(
+        solve_hr(state.prepared(), hr_settings_from(scene.solver), {}, state.stats()));
     links.push_back(state.stats().links);
     errors.push_back(std::abs(leaf_flux_lm(state) / area - expected) / expected);
   }

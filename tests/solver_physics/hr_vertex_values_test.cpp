@@ -35,8 +35,9 @@ TEST(HrVertexValues, LinearFieldOnRegularGridIsExactAtInteriorVertices) {
   std::size_t row = 0, interior = 0;
   for (const Polygon& p : squares)
     for (const Vec3& v : p) {
-      const double sum = std::accumulate(s.weight.begin() + static_cast<std::ptrdiff_t>(s.offsets[row]),
-                                         s.weight.begin() + static_cast<std::ptrdiff_t>(s.offsets[row + 1]), 0.0);
+      const double sum =
+          std::accumulate(s.weight.begin() + static_cast<std::ptrdiff_t>(s.offsets[row]),
+                          s.weight.begin() + static_cast<std::ptrdiff_t>(s.offsets[row + 1]), 0.0);
       EXPECT_NEAR(sum, 1.0, 1e-12);
       const bool inside = v.x() > 0.5 && v.x() < 3.5 && v.y() > 0.5 && v.y() < 3.5;
       if (inside) {

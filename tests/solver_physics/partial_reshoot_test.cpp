@@ -145,8 +145,8 @@ TEST(PartialReshoot, AfterRemoveTheWallsMatchAWholeShotOfTheirLatestEmission) {
   double total_in_part = 0.0, total_whole = 0.0;
   for (const ReceiverSurface& r : whole.prepared().receivers()) {
     if (!r.active()) continue;
-    const double a =
-        weighted_flux_lm(*in_part.mesh(box, r.surface_id), ones, in_part.prepared().photopic_weights());
+    const double a = weighted_flux_lm(*in_part.mesh(box, r.surface_id), ones,
+                                      in_part.prepared().photopic_weights());
     const double b =
         weighted_flux_lm(*whole.mesh(box, r.surface_id), ones, whole.prepared().photopic_weights());
     EXPECT_NEAR(a, b, 2e-3 * b) << "receiver " << r.surface_id;
@@ -160,12 +160,13 @@ TEST(PartialReshoot, AfterRemoveTheWallsMatchAWholeShotOfTheirLatestEmission) {
 // after `edit` changed the geometry (as a whole re-shoot of the paper would, but without
 // re-meshing noise from a new emission).
 ImState recomputed_everywhere(const Scene& scene, const std::vector<int>& layers,
-                                  const std::function<void(ImState&)>& edit) {
+                              const std::function<void(ImState&)>& edit) {
   ImState state(scene, scene.solver);
   solve(state, ShootingOptions{});
   edit(state);
   const std::vector<char> every(state.prepared().receivers().size(), 1);
-  for (int l : layers) reshoot_receivers(state, l, every, [](std::size_t, const Polygon&) { return false; });
+  for (int l : layers)
+    reshoot_receivers(state, l, every, [](std::size_t, const Polygon&) { return false; });
   return state;
 }
 
@@ -183,7 +184,8 @@ void expect_like_recomputed(const ImState& by_difference, const ImState& everywh
     double total_a = 0.0, total_b = 0.0;
     for (std::size_t r = 0; r < receivers; ++r) {
       const std::size_t i = l * receivers + r;
-      EXPECT_NEAR(a[i], b[i], 2e-3 * std::max(std::abs(b[i]), 1e-9)) << "layer " << l << " receiver " << r;
+      EXPECT_NEAR(a[i], b[i], 2e-3 * std::max(std::abs(b[i]), 1e-9))
+          << "layer " << l << " receiver " << r;
       total_a += a[i];
       total_b += b[i];
     }
@@ -204,8 +206,9 @@ TEST(PartialReshoot, TheLightTheRemovedTableCutMatchesRecomputingEveryPatch) {
   const std::uint64_t shaft_rays_before = by_shafts.stats().rays_cast;
   correct_removal_of_the_table(by_shafts, false);
   const std::uint64_t shaft_rays = by_shafts.stats().rays_cast - shaft_rays_before;
-  const ImState everywhere = recomputed_everywhere(
-      scene, {scene.find_layer("lamp"), scene.find_layer("box")}, [&](ImState& s) { s.remove_layer(table); });
+  const ImState everywhere =
+      recomputed_everywhere(scene, {scene.find_layer("lamp"), scene.find_layer("box")},
+                            [&](ImState& s) { s.remove_layer(table); });
   expect_like_recomputed(by_difference, everywhere);
   // Emitter nodes whose segments to a point cannot meet the table's boxes are skipped before
   // any ray (and of the rays asked for, the caster casts only those meeting the boxes).
@@ -219,15 +222,16 @@ TEST(PartialReshoot, TheLightTheRemovedTableCutFromALuminousPanelMatchesRecomput
   scene.luminaires.clear();
   scene.materials.push_back(Material{"panel", {0.0}, 2000.0, false, 1.0});
   scene.layers.push_back(Layer{"panel"});
-  scene.surfaces.push_back(testing::make_surface(8, testing::rect_z(1.6, 1.2, 2.4, 1.8, 2.79, false),
-                                                 static_cast<int>(scene.layers.size() - 1),
-                                                 static_cast<int>(scene.materials.size() - 1)));
+  scene.surfaces.push_back(testing::make_surface(
+      8, testing::rect_z(1.6, 1.2, 2.4, 1.8, 2.79, false),
+      static_cast<int>(scene.layers.size() - 1), static_cast<int>(scene.materials.size() - 1)));
   const int table = scene.find_layer("table");
   ImState by_difference(scene, scene.solver);
   solve(by_difference, ShootingOptions{});
   correct_removal_of_the_table(by_difference);
-  const ImState everywhere = recomputed_everywhere(
-      scene, {scene.find_layer("panel"), scene.find_layer("box")}, [&](ImState& s) { s.remove_layer(table); });
+  const ImState everywhere =
+      recomputed_everywhere(scene, {scene.find_layer("panel"), scene.find_layer("box")},
+                            [&](ImState& s) { s.remove_layer(table); });
   expect_like_recomputed(by_difference, everywhere);
 }
 
@@ -250,8 +254,8 @@ TEST(PartialReshoot, TheLightAMovedTableCutsMatchesRecomputingEveryPatch) {
       for (Vec3& v : piece) v = rotation * v + translation;
     s.normal = (rotation * s.normal).normalized();
   }
-  const ImState everywhere =
-      recomputed_everywhere(scene, {scene.find_layer("lamp"), scene.find_layer("box")}, [&](ImState& s) {
+  const ImState everywhere = recomputed_everywhere(
+      scene, {scene.find_layer("lamp"), scene.find_layer("box")}, [&](ImState& s) {
         s.remove_layer(table);
         s.add_surfaces(moved, scene.layers, scene.materials);
       });
@@ -262,7 +266,9 @@ TEST(PartialReshoot, TheLightAnAddedTableCutsMatchesRecomputingEveryPatch) {
   const Scene with_table = room_with_table();
   Scene before = with_table;
   before.surfaces.resize(6);  // no table yet (its layer exists, empty)
-  const AddSurfaces add{"", {with_table.surfaces[6], with_table.surfaces[7]}, with_table.layers,
+  const AddSurfaces add{"",
+                        {with_table.surfaces[6], with_table.surfaces[7]},
+                        with_table.layers,
                         with_table.materials};
   ImState by_difference(before, before.solver);
   solve(by_difference, ShootingOptions{});

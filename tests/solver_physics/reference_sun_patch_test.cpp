@@ -1,9 +1,9 @@
 // The path-traced reference's next events towards the sun's patches (solver/reference/
-// sun_patch_sampler, docs/maintainer/reference.md) against a closed form: the sun through a roof window
-// lights a rectangle on the floor uniformly; every other surface is black and the sky and the
-// ground are dark, so a probe out of the sun receives only the rectangle's reflection,
-// E = ρ E_dn (n·s) τ · F(probe → rectangle), F by Lambert's polygon formula. Equal paths with
-// the patch events off (PathSettings::sun_patches) give the same value with ≥ 2× the error.
+// sun_patch_sampler, docs/maintainer/reference.md) against a closed form: the sun through a roof
+// window lights a rectangle on the floor uniformly; every other surface is black and the sky and
+// the ground are dark, so a probe out of the sun receives only the rectangle's reflection, E = ρ
+// E_dn (n·s) τ · F(probe → rectangle), F by Lambert's polygon formula. Equal paths with the patch
+// events off (PathSettings::sun_patches) give the same value with ≥ 2× the error.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -38,10 +38,10 @@ Scene sunlit_rectangle_scene(const SunlitScene& setup) {
     scene.spectrum.photopic_weights = {0.2, 0.7, 0.1};
     scene.spectrum.declared = true;
   }
-  scene.materials = {Material{"black", std::vector<double>(bands, 0.0), 0.0, false, 1.0},
-                     Material{"paint", rectangle_reflectance, 0.0, false, 1.0},
-                     Material{"glazing", std::vector<double>(bands, 0.0), 0.0, true,
-                              setup.transmittance}};
+  scene.materials = {
+      Material{"black", std::vector<double>(bands, 0.0), 0.0, false, 1.0},
+      Material{"paint", rectangle_reflectance, 0.0, false, 1.0},
+      Material{"glazing", std::vector<double>(bands, 0.0), 0.0, true, setup.transmittance}};
   scene.layers = {Layer{"roof"}, Layer{"patch"}, Layer{"window"}, Layer{"sky"}, Layer{"sun"}};
   const auto add = [&](const Polygon& p, int layer, int material) {
     scene.surfaces.push_back(
@@ -74,7 +74,7 @@ const std::vector<ProbePoint> kProbes = {{Vec3(1.0, 2.73, 2.6), Vec3(0, 0, -1)},
 
 ReferenceResult trace(const PreparedScene& state, bool sun_patches) {
   ReferenceSettings settings;
-  settings.samples = 262144;  // 0.2% standard errors, about 1 s per test
+  settings.samples = 262144;             // 0.2% standard errors, about 1 s per test
   settings.target_relative_error = 0.0;  // equal paths for both estimators
   settings.seed = 11;
   settings.path.sun_patches = sun_patches;

@@ -32,7 +32,8 @@ TEST(ReferenceDirect, IsotropicSourceOverAFloorIsInverseSquareCosine) {
   Scene scene = testing::grey_scene();
   scene.materials = {paint("floor", 0.5)};
   scene.layers = {Layer{"floor"}};
-  scene.surfaces.push_back(testing::make_surface(0, testing::rect_z(-5, -5, 5, 5, 0.0, true), 0, 0));
+  scene.surfaces.push_back(
+      testing::make_surface(0, testing::rect_z(-5, -5, 5, 5, 0.0, true), 0, 0));
   testing::add_isotropic(scene, Vec3(0, 0, 2), 100.0, "lamp");
   const std::vector<ProbePoint> points = {{Vec3(0, 0, 0), Vec3(0, 0, 1)},
                                           {Vec3(1.5, 0, 0), Vec3(0, 0, 1)},

@@ -84,8 +84,7 @@ Change table_move() {
 
 int sky_layer(const ImState& state) {
   for (std::size_t l = 0; l < state.layer_count(); ++l)
-    if (state.sources(static_cast<int>(l)).natural == NaturalPart::sky)
-      return static_cast<int>(l);
+    if (state.sources(static_cast<int>(l)).natural == NaturalPart::sky) return static_cast<int>(l);
   return -1;
 }
 
@@ -116,7 +115,8 @@ void expect_matches_scratch(const Change& change, Scene after) {
   ImState scratch(after, after.solver);
   solve(scratch, ShootingOptions{});
   const double rms = rms_relative(probe(state, probes()), probe(scratch, probes()));
-  std::cout << "[ measured ] " << op_name(change.op) << ": RMS " << 100.0 * rms << "% from scratch\n";
+  std::cout << "[ measured ] " << op_name(change.op) << ": RMS " << 100.0 * rms
+            << "% from scratch\n";
   EXPECT_LT(rms, 0.01) << op_name(change.op);
 }
 
@@ -180,7 +180,8 @@ TEST(SkyChanges, AGeometryChangeRetracesTheSkyViewsItCanAlter) {
   for (ImState* s : {&p.kept, &p.none}) apply_change(*s, table_move(), ShootingOptions{});
   std::size_t kept = 0, of_live_surfaces = 0, retraced = 0;
   for (const Seen& b : before) {
-    of_live_surfaces += p.kept.prepared().receivers()[static_cast<std::size_t>(b.surface)].removed ? 0 : 1;
+    of_live_surfaces +=
+        p.kept.prepared().receivers()[static_cast<std::size_t>(b.surface)].removed ? 0 : 1;
     const auto* v = views.views(b.surface);
     const auto it = v != nullptr ? v->find(b.key) : SkyViewCache::Views::const_iterator{};
     if (v == nullptr || it == v->end()) continue;

@@ -45,8 +45,7 @@ TEST(LiveCommand, ScreenshotOfTheLiveStateListsTheControls) {
   ScratchDir dir("live-cmd");
   const auto png = dir.path() / "live.png";
   const RunResult r = viz_test::run_imrad(
-      "view " + occluder() + " --live --size 240x160 --screenshot " + quoted(png),
-      dir.path());
+      "view " + occluder() + " --live --size 240x160 --screenshot " + quoted(png), dir.path());
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_NE(r.out.find("live controls: reflectance of floor 0.50"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("dimming of bulb 100 %"), std::string::npos) << r.out;

@@ -37,7 +37,6 @@ MultiBlockResult changed_directly(const std::vector<Change>& changes) {
   return build_result(*solved.state);
 }
 
-
 void expect_equal(const std::vector<double>& a, const std::vector<double>& b,
                   const std::string& what) {
   ASSERT_EQ(a.size(), b.size()) << what;
@@ -187,8 +186,8 @@ TEST(LiveSession, RequestsCoalesceToTheLatestValue) {
 }
 
 TEST(LiveSession, SunAltitudeChangeEqualsTheDirectSetSun) {
-  const Scene scene = load_scene(std::filesystem::path(IMRAD_SOURCE_DIR) /
-                                 "data/scenes/daylit_office.json");
+  const Scene scene =
+      load_scene(std::filesystem::path(IMRAD_SOURCE_DIR) / "data/scenes/daylit_office.json");
   const auto solved = [&] {
     auto state = std::make_unique<ImState>(scene, scene.solver);
     solve(*state, ShootingOptions{});

@@ -58,8 +58,8 @@ const std::vector<float>* channel(const ExrImage& image, const std::string& name
 
 TEST_F(RenderCommand, WritesReadableExrOfTheRequestedSize) {
   const auto exr = scratch() / "picture.exr";
-  const auto r = render(quoted(out_dir()) + " -o " + quoted(exr) + " --size 200x120 --quiet",
-                           scratch());
+  const auto r =
+      render(quoted(out_dir()) + " -o " + quoted(exr) + " --size 200x120 --quiet", scratch());
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_TRUE(r.out.empty()) << r.out;
   const ExrImage image = read_exr_channels(exr);
@@ -92,9 +92,8 @@ TEST_F(RenderCommand, CullsBackFacesByDefault) {
       render(quoted(out_dir()) + " -o " + quoted(exr) + " --size 160x100", scratch());
   ASSERT_EQ(culled.status, 0) << culled.err;
   EXPECT_NE(culled.out.find("back faces 0.0 %"), std::string::npos) << culled.out;
-  const auto plain = render(quoted(out_dir()) + " -o " + quoted(exr) +
-                                   " --size 160x100 --no-cull-back-faces",
-                               scratch());
+  const auto plain = render(
+      quoted(out_dir()) + " -o " + quoted(exr) + " --size 160x100 --no-cull-back-faces", scratch());
   ASSERT_EQ(plain.status, 0) << plain.err;
   EXPECT_EQ(plain.out.find("back faces 0.0 %"), std::string::npos) << plain.out;
   const ExrImage image = read_exr_channels(exr);
@@ -106,9 +105,9 @@ TEST_F(RenderCommand, CullsBackFacesByDefault) {
 TEST_F(RenderCommand, FalseColourPngHasPictureAndLegend) {
   const auto exr = scratch() / "fc.exr";
   const auto png = scratch() / "fc.png";
-  const auto r = render(quoted(out_dir()) + " -o " + quoted(exr) + " --size 320x200 --false-colour " +
-                               quoted(png),
-                           scratch());
+  const auto r = render(
+      quoted(out_dir()) + " -o " + quoted(exr) + " --size 320x200 --false-colour " + quoted(png),
+      scratch());
   ASSERT_EQ(r.status, 0) << r.err;
   const viz_test::Image image = viz_test::read_png(png);
   ASSERT_GT(image.width, 320);  // the legend is right of the picture

@@ -12,7 +12,9 @@
 namespace imrad {
 namespace {
 
-double linear(const Vec3& p) { return 3.0 + 2.0 * p.x() - 5.0 * p.y() + 0.5 * p.z(); }
+double linear(const Vec3& p) {
+  return 3.0 + 2.0 * p.x() - 5.0 * p.y() + 0.5 * p.z();
+}
 
 std::vector<double> at_vertices(const Polygon& polygon, double (*field)(const Vec3&)) {
   std::vector<double> values;
@@ -33,8 +35,9 @@ TEST(RenderInterpolation, ReproducesLinearFieldsOnConvexPolygons) {
   const std::vector<double> values = at_vertices(pentagon, linear);
   const Vec3 mid_edge = 0.5 * (pentagon[1] + pentagon[2]);
   const Vec3 outward = (mid_edge - polygon_centroid(pentagon)).normalized();
-  for (const Vec3& p : std::vector<Vec3>{polygon_centroid(pentagon), 0.3 * pentagon[0] + 0.7 * pentagon[3], mid_edge,
-                        mid_edge + 1e-7 * outward, pentagon[4]}) {
+  for (const Vec3& p :
+       std::vector<Vec3>{polygon_centroid(pentagon), 0.3 * pentagon[0] + 0.7 * pentagon[3],
+                         mid_edge, mid_edge + 1e-7 * outward, pentagon[4]}) {
     EXPECT_NEAR(interpolate_on_polygon(pentagon, normal, values, p), linear(p), 1e-9);
   }
 }
@@ -42,13 +45,15 @@ TEST(RenderInterpolation, ReproducesLinearFieldsOnConvexPolygons) {
 TEST(RenderInterpolation, BilinearOnRectanglesAsTheSolver) {
   const Polygon rect = {Vec3(0, 0, 0), Vec3(2, 0, 0), Vec3(2, 1, 0), Vec3(0, 1, 0)};
   const std::vector<double> values = {1.0, 4.0, 10.0, 2.0};  // not linear
-  for (const Vec3& p : std::vector<Vec3>{Vec3(0.5, 0.5, 0), Vec3(1.7, 0.1, 0), Vec3(1.0, 1.0, 0), Vec3(0.01, 0.9, 0)}) {
+  for (const Vec3& p : std::vector<Vec3>{Vec3(0.5, 0.5, 0), Vec3(1.7, 0.1, 0), Vec3(1.0, 1.0, 0),
+                                         Vec3(0.01, 0.9, 0)}) {
     std::array<double, 4> weights{};
     wachspress_weights(rect, Vec3::UnitZ(), p, weights);
     double expected = 0.0;
     for (std::size_t k = 0; k < 4; ++k) expected += weights[k] * values[k];
     const double s = p.x() / 2.0, t = p.y();
-    const double bilinear = (1 - s) * (1 - t) * 1.0 + s * (1 - t) * 4.0 + s * t * 10.0 + (1 - s) * t * 2.0;
+    const double bilinear =
+        (1 - s) * (1 - t) * 1.0 + s * (1 - t) * 4.0 + s * t * 10.0 + (1 - s) * t * 2.0;
     EXPECT_NEAR(interpolate_on_polygon(rect, Vec3::UnitZ(), values, p), expected, 1e-12);
     EXPECT_NEAR(expected, bilinear, 1e-12);
   }
@@ -59,7 +64,8 @@ TEST(RenderInterpolation, StraightVerticesAndTinyCellsDoNotBreakIt) {
   const Polygon five = {Vec3(0, 0, 0), Vec3(1e-6, 0, 0), Vec3(2e-6, 0, 0), Vec3(2e-6, 1e-6, 0),
                         Vec3(0, 1e-6, 0)};
   const std::vector<double> values = at_vertices(five, linear);
-  for (const Vec3& p : std::vector<Vec3>{Vec3(0.5e-6, 0.0, 0), Vec3(1.5e-6, 0.5e-6, 0), Vec3(1e-6, 1e-6, 0)}) {
+  for (const Vec3& p :
+       std::vector<Vec3>{Vec3(0.5e-6, 0.0, 0), Vec3(1.5e-6, 0.5e-6, 0), Vec3(1e-6, 1e-6, 0)}) {
     EXPECT_NEAR(interpolate_on_polygon(five, Vec3::UnitZ(), values, p), linear(p), 1e-9);
   }
 }

@@ -32,8 +32,8 @@ Comparison compare_with_solution(const render_test::SolvedScene& solved,
     for (int x = 0; x < image.width; ++x) {
       const auto pixel = static_cast<std::size_t>(y) * static_cast<std::size_t>(image.width) +
                          static_cast<std::size_t>(x);
-      const auto hit =
-          render_test::first_front_hit(solved.scene, camera.eye(), camera.pixel_centre_direction(x, y));
+      const auto hit = render_test::first_front_hit(solved.scene, camera.eye(),
+                                                    camera.pixel_centre_direction(x, y));
       // Rays grazing an edge may meet the neighbour in float: those are left out (counted).
       if (hit && hit->edge_distance_m < 1e-4) {
         ++c.near_edges;
@@ -53,8 +53,8 @@ Comparison compare_with_solution(const render_test::SolvedScene& solved,
           render_test::solution_luminance_cd_m2(*solved.state, hit->surface, hit->point);
       const double rendered = static_cast<double>(image.values[pixel]);
       if (const double e = std::abs(rendered - reference) / reference; e > c.max_relative_error) {
-        c = Comparison{c.compared, c.near_edges,    c.kind_mismatches, c.near_leaf_edges, e,
-                       hit->surface, hit->point, rendered,          reference};
+        c = Comparison{c.compared,   c.near_edges, c.kind_mismatches, c.near_leaf_edges, e,
+                       hit->surface, hit->point,   rendered,          reference};
       }
       ++c.compared;
     }
@@ -104,9 +104,10 @@ TEST_F(RenderLuminance, FitCameraMatchesSolutionAtPixelCentres) {
 
   const Comparison c = compare_with_solution(*solved_, image, camera);
   RecordProperty("max_relative_error", std::to_string(c.max_relative_error));
-  std::printf("fit: %zu pixels compared, %zu near edges, %zu near leaf edges, %zu kind mismatches, "
-              "max rel err %.3g\n",
-              c.compared, c.near_edges, c.near_leaf_edges, c.kind_mismatches, c.max_relative_error);
+  std::printf(
+      "fit: %zu pixels compared, %zu near edges, %zu near leaf edges, %zu kind mismatches, "
+      "max rel err %.3g\n",
+      c.compared, c.near_edges, c.near_leaf_edges, c.kind_mismatches, c.max_relative_error);
   EXPECT_LT(c.near_leaf_edges, image.values.size() / 50);
   EXPECT_GT(c.compared, image.values.size() / 4);
   EXPECT_LT(c.near_edges, image.values.size() / 50);
@@ -126,13 +127,13 @@ TEST_F(RenderLuminance, InsideCameraMatchesSolutionAtPixelCentres) {
   const LuminanceImage image = render_luminance(input_->surfaces, camera, RenderSettings{});
   EXPECT_EQ(image.count(PixelKind::miss), 0u);  // a closed room
   const Comparison c = compare_with_solution(*solved_, image, camera);
-  std::printf("inside: %zu pixels compared, %zu near edges, %zu near leaf edges, %zu kind "
-              "mismatches, max rel err %.3g (surface %d at %.4f %.4f %.4f: %.6g rendered, %.6g "
-              "solution)\n",
-              c.compared, c.near_edges, c.near_leaf_edges, c.kind_mismatches, c.max_relative_error,
-              c.worst_surface,
-              c.worst_point.x(), c.worst_point.y(), c.worst_point.z(), c.worst_rendered,
-              c.worst_reference);
+  std::printf(
+      "inside: %zu pixels compared, %zu near edges, %zu near leaf edges, %zu kind "
+      "mismatches, max rel err %.3g (surface %d at %.4f %.4f %.4f: %.6g rendered, %.6g "
+      "solution)\n",
+      c.compared, c.near_edges, c.near_leaf_edges, c.kind_mismatches, c.max_relative_error,
+      c.worst_surface, c.worst_point.x(), c.worst_point.y(), c.worst_point.z(), c.worst_rendered,
+      c.worst_reference);
   EXPECT_GT(c.compared, image.values.size() * 9 / 10);
   EXPECT_LT(c.near_leaf_edges, image.values.size() / 50);
   EXPECT_EQ(c.kind_mismatches, 0u);

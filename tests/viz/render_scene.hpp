@@ -29,9 +29,9 @@ inline Scene box_with_table_scene() {
   scene.materials = {paint, wood};
   testing::add_inward_box(scene, 3.0, 2.0, 2.5, false);
   scene.layers.push_back(Layer{"table"});
-  scene.surfaces.push_back(testing::make_surface(
-      static_cast<int>(scene.surfaces.size()), testing::rect_z(1.0, 0.5, 2.0, 1.3, 0.75, true),
-      static_cast<int>(scene.layers.size() - 1), 1));
+  scene.surfaces.push_back(testing::make_surface(static_cast<int>(scene.surfaces.size()),
+                                                 testing::rect_z(1.0, 0.5, 2.0, 1.3, 0.75, true),
+                                                 static_cast<int>(scene.layers.size() - 1), 1));
   testing::add_isotropic(scene, Vec3(1.1, 0.8, 1.7), 100.0, "lamp");
   scene.solver.relative_error = 0.05;
   scene.solver.convergence = 0.02;

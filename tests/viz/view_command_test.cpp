@@ -20,7 +20,6 @@ using viz_test::Rgb;
 using viz_test::RunResult;
 using viz_test::ScratchDir;
 
-
 const Rgb kWhite{255, 255, 255};
 const Rgb kBlue{0, 0, 255};  // the lowest colour of the scale
 const Rgb kRed{255, 0, 0};   // the highest
@@ -106,7 +105,8 @@ TEST_F(ViewCommand, SceneFileIsSolvedFirstThenShown) {
   const std::size_t at = r.err.find(into);
   ASSERT_EQ(r.err.rfind("imrad view: solving ", 0), 0u) << r.err;
   ASSERT_NE(at, std::string::npos) << r.err;
-  const std::string folder = r.err.substr(at + into.size(), r.err.find(' ', at + into.size()) - at - into.size());
+  const std::string folder =
+      r.err.substr(at + into.size(), r.err.find(' ', at + into.size()) - at - into.size());
   EXPECT_NE(r.err.find("iteration"), std::string::npos) << "progress: " << r.err;
   EXPECT_NE(r.out.find("result.vtm"), std::string::npos) << r.out;
   EXPECT_FALSE(folder.empty());
@@ -117,9 +117,9 @@ TEST_F(ViewCommand, MissingOrBadSceneFileExits2WithOneLine) {
   const fs::path bad = dir_.path() / "bad.json";
   std::ofstream(bad) << "{ \"name\": ";
   for (const std::string& scene : {(dir_.path() / "missing.json").string(), bad.string()}) {
-    const RunResult r = viz_test::run_imrad("view '" + scene + "' --screenshot '" +
-                                                (dir_.path() / "x.png").string() + "'",
-                                            dir_.path());
+    const RunResult r = viz_test::run_imrad(
+        "view '" + scene + "' --screenshot '" + (dir_.path() / "x.png").string() + "'",
+        dir_.path());
     if (!viz_test::has_display() && r.status == 1) continue;  // the display is checked first
     EXPECT_EQ(r.status, 2) << scene << ": " << r.err;
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), scene == bad.string() ? 2 : 1)

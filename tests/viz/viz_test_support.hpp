@@ -86,12 +86,12 @@ inline bool in_ci() {
 
 }  // namespace imrad::viz_test
 
-#define IMRAD_REQUIRE_DISPLAY()                                                           \
-  do {                                                                                    \
-    if (!imrad::viz_test::has_display()) {                                                     \
+#define IMRAD_REQUIRE_DISPLAY()                                                                  \
+  do {                                                                                           \
+    if (!imrad::viz_test::has_display()) {                                                       \
       if (imrad::viz_test::in_ci()) GTEST_FAIL() << "no X display in CI: run under xvfb-run -a"; \
-      GTEST_SKIP() << "no X display (DISPLAY unset): run under xvfb-run -a";              \
-    }                                                                                     \
+      GTEST_SKIP() << "no X display (DISPLAY unset): run under xvfb-run -a";                     \
+    }                                                                                            \
   } while (false)
 
 namespace imrad::viz_test {

@@ -31,7 +31,8 @@ void style_text(vtkTextProperty* text, int size) {
 
 }  // namespace
 
-MultiblockFile live_multiblock(const MultiBlockResult& result, const std::filesystem::path& vtm_path) {
+MultiblockFile live_multiblock(const MultiBlockResult& result,
+                               const std::filesystem::path& vtm_path) {
   write_vtm(result, vtm_path);
   return read_multiblock(vtm_path);
 }
@@ -61,7 +62,9 @@ LiveControls::LiveControls(LiveSession& session, ViewScene& scene,
   overlay_->SetInput(overlay_text().c_str());
 }
 
-LiveControls::~LiveControls() { detach(); }
+LiveControls::~LiveControls() {
+  detach();
+}
 
 void LiveControls::detach() {
   if (!slider_) return;
@@ -151,10 +154,9 @@ void LiveControls::sync_slider() {
   slider_rep_->SetValue(session_.value(current_));
   slider_rep_->SetTitleText(c.kind == LiveControlKind::visible ? ("shown: " + c.label).c_str()
                                                                : c.label.c_str());
-  slider_rep_->SetLabelFormat(c.kind == LiveControlKind::sun_altitude ||
-                                      c.kind == LiveControlKind::sun_azimuth
-                                  ? "%.0f"
-                                  : "%.2f");
+  slider_rep_->SetLabelFormat(
+      c.kind == LiveControlKind::sun_altitude || c.kind == LiveControlKind::sun_azimuth ? "%.0f"
+                                                                                        : "%.2f");
 }
 
 void LiveControls::on_slider_end() {

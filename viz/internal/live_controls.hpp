@@ -26,7 +26,8 @@ extern const char* const kLiveKeyHelp;
 
 // MultiBlockResult → the blocks the viewer draws, through io's own VTK conversion (write_vtm
 // into `vtm_path`, read back: binary doubles, so the values are the result's bit for bit).
-MultiblockFile live_multiblock(const MultiBlockResult& result, const std::filesystem::path& vtm_path);
+MultiblockFile live_multiblock(const MultiBlockResult& result,
+                               const std::filesystem::path& vtm_path);
 
 // The blocks as mesh-line sources (the result's own cells).
 std::vector<vtkDataSet*> block_meshes(const MultiblockFile& file);

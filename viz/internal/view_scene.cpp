@@ -118,7 +118,8 @@ void ViewScene::add_block_actors() {
   }
 }
 
-void ViewScene::set_result(const MultiblockFile& result, const std::vector<vtkDataSet*>& wire_meshes) {
+void ViewScene::set_result(const MultiblockFile& result,
+                           const std::vector<vtkDataSet*>& wire_meshes) {
   for (const auto& actor : surfaces_) scene_->RemoveActor(actor);
   surfaces_.clear();
   mappers_.clear();

@@ -70,7 +70,9 @@ struct Canvas {
   int width, height;
   std::vector<unsigned char> rgb;
   Canvas(int w, int h)
-      : width(w), height(h), rgb(3 * static_cast<std::size_t>(w) * static_cast<std::size_t>(h), 255) {}
+      : width(w),
+        height(h),
+        rgb(3 * static_cast<std::size_t>(w) * static_cast<std::size_t>(h), 255) {}
   unsigned char* at(int x, int y) {
     return rgb.data() + 3 * (static_cast<std::size_t>(y) * static_cast<std::size_t>(width) +
                              static_cast<std::size_t>(x));
@@ -103,7 +105,8 @@ class TextPainter {
     vtkTextRenderer* renderer = vtkTextRenderer::GetInstance();
     vtkNew<vtkImageData> image;
     int dims[2] = {0, 0};
-    if (renderer == nullptr || !renderer->RenderString(property_, vtkStdString(text), image, dims, 72)) {
+    if (renderer == nullptr ||
+        !renderer->RenderString(property_, vtkStdString(text), image, dims, 72)) {
       throw std::runtime_error("cannot draw the legend text '" + text + "'");
     }
     // The text fills [0, dims) of the image from its bottom-left corner (the rest is padding).
@@ -204,11 +207,12 @@ FalseColourLayout write_false_colour_png(const LuminanceImage& image,
   const std::string no_value = "no value";
 
   int label_width = 0;
-  for (const double tick : ticks) label_width = std::max(label_width, text.width(format_label(tick)));
+  for (const double tick : ticks)
+    label_width = std::max(label_width, text.width(format_label(tick)));
   int legend_width = margin + bar_width + font_px / 2 + label_width + margin;
-  for (const std::string& t : title) legend_width = std::max(legend_width, 2 * margin + text.width(t));
-  legend_width =
-      std::max(legend_width, 2 * margin + swatch + font_px / 2 + text.width(no_value));
+  for (const std::string& t : title)
+    legend_width = std::max(legend_width, 2 * margin + text.width(t));
+  legend_width = std::max(legend_width, 2 * margin + swatch + font_px / 2 + text.width(no_value));
 
   const int title_height = static_cast<int>(title.size()) * line;
   const int min_bar_height = 6 * line;
@@ -245,8 +249,9 @@ FalseColourLayout write_false_colour_png(const LuminanceImage& image,
   canvas.fill(left - 1, bar_top, left, bar_bottom + 1, kBlack);
   canvas.fill(left + bar_width, bar_top, left + bar_width + 1, bar_bottom + 1, kBlack);
   for (const double tick : ticks) {
-    const int row = bar_bottom - static_cast<int>(std::lround(
-                                     scale_position(tick, range, settings.log_scale) * bar_span));
+    const int row =
+        bar_bottom -
+        static_cast<int>(std::lround(scale_position(tick, range, settings.log_scale) * bar_span));
     canvas.fill(left + bar_width, row, left + bar_width + font_px / 3, row + 1, kBlack);
     text.draw(canvas, format_label(tick), left + bar_width + font_px / 2, row);
   }

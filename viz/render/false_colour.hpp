@@ -17,7 +17,7 @@ namespace imrad {
 inline constexpr std::array<unsigned char, 3> kNoValueRgb{0, 0, 0};
 
 struct FalseColourSettings {
-  std::string array_name;           // legend title and unit (array_units.hpp)
+  std::string array_name;  // legend title and unit (array_units.hpp)
   bool log_scale = false;
   std::optional<ColorRange> range;  // default: false_colour_range of the image
 };

@@ -83,9 +83,9 @@ LuminanceImage render_luminance(const RenderSurfaces& surfaces, const PinholeCam
         const std::size_t pixel = static_cast<std::size_t>(y) * w + x;
         RayHit hit = hits[x];
         const Vec3& direction = rays[x].direction;
-        for (int pass = 0; settings.cull_back_faces && hit.hit() && pass < kMaxPassThroughs &&
-                           surfaces.normals[static_cast<std::size_t>(hit.polygon)].dot(direction) >=
-                               0.0;
+        for (int pass = 0;
+             settings.cull_back_faces && hit.hit() && pass < kMaxPassThroughs &&
+             surfaces.normals[static_cast<std::size_t>(hit.polygon)].dot(direction) >= 0.0;
              ++pass) {
           hit = caster->intersect(ShadowRay{eye, direction, hit.t + 2.0 * lift_m,
                                             std::numeric_limits<double>::infinity()});

@@ -44,7 +44,8 @@ double interpolate_on_polygon(const Polygon& polygon, const Vec3& normal,
   if (n == 2) {  // a degenerate cell: along the segment
     const double dx = all[1].x - all[0].x, dy = all[1].y - all[0].y;
     const double length2 = dx * dx + dy * dy;
-    const double t = length2 > 0.0 ? std::clamp(-(all[0].x * dx + all[0].y * dy) / length2, 0.0, 1.0) : 0.0;
+    const double t =
+        length2 > 0.0 ? std::clamp(-(all[0].x * dx + all[0].y * dy) / length2, 0.0, 1.0) : 0.0;
     return (1.0 - t) * values[0] + t * values[1];
   }
 
@@ -70,7 +71,8 @@ double interpolate_on_polygon(const Polygon& polygon, const Vec3& normal,
   const std::size_t m = s.size();
   if (m < 3) return nearest_value();  // no area
   // C_i: twice the area of the corner triangle at vertex i, between its kept neighbours.
-  for (std::size_t i = 0; i < m; ++i) corner.push_back(twice_area(s[(i + m - 1) % m], s[i], s[(i + 1) % m]));
+  for (std::size_t i = 0; i < m; ++i)
+    corner.push_back(twice_area(s[(i + m - 1) % m], s[i], s[(i + 1) % m]));
   // A_j: twice the area of (point, s_j, s_{j+1}); the point is the origin.
   const Planar origin{0.0, 0.0};
   std::vector<double> edge_area(m);

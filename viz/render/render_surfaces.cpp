@@ -39,8 +39,8 @@ RenderInput load_render_input(const std::filesystem::path& vtm_path,
   const viz::MultiblockFile file = viz::read_multiblock(vtm_path);
   RenderInput input;
   input.file = vtm_path.string();
-  input.array = choose_color_array(file.catalog, array.value_or("L_cd_m2"), std::nullopt,
-                                   input.file);
+  input.array =
+      choose_color_array(file.catalog, array.value_or("L_cd_m2"), std::nullopt, input.file);
   const bool per_point = input.array.association == ArrayAssociation::point;
 
   vtkNew<vtkIdList> ids;

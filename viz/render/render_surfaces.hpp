@@ -40,8 +40,8 @@ struct RenderSurfaces {
 };
 
 struct RenderInput {
-  std::string file;        // the .vtm read
-  ColorArray array;        // what the pixels hold
+  std::string file;  // the .vtm read
+  ColorArray array;  // what the pixels hold
   RenderSurfaces surfaces;
   std::size_t cells_without_array = 0;  // cells of blocks that lack the array
   std::size_t degenerate_cells = 0;     // left out: fewer than 3 points or no area

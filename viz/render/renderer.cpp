@@ -40,7 +40,8 @@ void check_options(const RenderOptions& options) {
   if (options.range) {
     const ColorRange& r = *options.range;
     if (!(std::isfinite(r.lo) && std::isfinite(r.hi) && r.lo < r.hi)) {
-      throw InputError("--range " + number(r.lo) + "," + number(r.hi) + ": expected LO,HI with LO < HI");
+      throw InputError("--range " + number(r.lo) + "," + number(r.hi) +
+                       ": expected LO,HI with LO < HI");
     }
     if (options.log_scale && !(r.lo > 0.0)) {
       throw InputError("--range " + number(r.lo) + "," + number(r.hi) +

@@ -12,8 +12,8 @@
 namespace imrad {
 
 struct RenderOptions {
-  std::filesystem::path input;       // an output folder, a .vtm or a .pvd
-  std::filesystem::path exr;         // the image to write
+  std::filesystem::path input;  // an output folder, a .vtm or a .pvd
+  std::filesystem::path exr;    // the image to write
   std::optional<std::filesystem::path> false_colour_png;
   std::optional<std::string> array;  // default L_cd_m2
   bool log_scale = false;            // of the false colours only

@@ -63,10 +63,12 @@ std::string describe(const Change& change) {
           if (op.photometry) numbers(op.photometry->candela);
         }
         if constexpr (std::is_same_v<T, Aim>) out << ' ' << op.aim.transpose();
-        if constexpr (std::is_same_v<T, SetSun>) out << ' ' << op.sun.altitude_deg << ' ' << op.sun.azimuth_deg;
+        if constexpr (std::is_same_v<T, SetSun>)
+          out << ' ' << op.sun.altitude_deg << ' ' << op.sun.azimuth_deg;
         if constexpr (std::is_same_v<T, SetSky>) out << ' ' << op.sky.diffuse_horizontal_lux;
         if constexpr (std::is_same_v<T, AddSurfaces>) out << ' ' << op.surfaces.size();
-        if constexpr (std::is_same_v<T, MoveLayer>) out << ' ' << op.translate_m.transpose() << ' ' << op.rotate_deg.transpose();
+        if constexpr (std::is_same_v<T, MoveLayer>)
+          out << ' ' << op.translate_m.transpose() << ' ' << op.rotate_deg.transpose();
       },
       change.op);
   return out.str();
@@ -97,7 +99,8 @@ TEST(ParseChange, ErrorsNameTheOption) {
   };
   EXPECT_EQ(error(R"({"op": "set_reflectance", "layer": "walls", "value": 1})"),
             "--op: /value: expected a number in [0, 1) or an array of 1 number in [0, 1), got 1");
-  expect_one_line_with(error(R"({"op": "paint"})"), {"--op: /op: expected one of set_reflectance", "got \"paint\""});
+  expect_one_line_with(error(R"({"op": "paint"})"),
+                       {"--op: /op: expected one of set_reflectance", "got \"paint\""});
   expect_one_line_with(error(R"({"op": "set_reflectance", "layer": "walls", "value": 0.5)"),
                        {"--op:1:", "invalid JSON"});
   expect_one_line_with(error(R"([1, 2])"), {"--op: expected an object, got [1,2]"});
@@ -107,8 +110,9 @@ TEST(ParseChange, ErrorsNameTheOption) {
   EXPECT_EQ(error(R"({"op": "set_reflectance", "layer": "table", "value": 0.5})",
                   {R"({"op":"remove","layer":"table"})"}),
             "--op: /layer: no layer 'table' at this point (layers: downlights, sky, sun, walls)");
-  expect_one_line_with(error(R"({"op": "set_photometry", "luminaire": "L1", "photometry": "wide.ies"})"),
-                       {"--op: /photometry: cannot open 'wide.ies'", dir.path().string()});
+  expect_one_line_with(
+      error(R"({"op": "set_photometry", "luminaire": "L1", "photometry": "wide.ies"})"),
+      {"--op: /photometry: cannot open 'wide.ies'", dir.path().string()});
 }
 
 TEST(ParseChange, EarlierFilesAreNotReadAgainAndPathsResolveAgainstTheSceneFolder) {
@@ -118,8 +122,8 @@ TEST(ParseChange, EarlierFilesAreNotReadAgainAndPathsResolveAgainstTheSceneFolde
       R"({"op":"set_photometry","luminaire":"L1","photometry":"deleted_since.ies"})"};
   const std::filesystem::path scenes = std::filesystem::path(IMRAD_SOURCE_DIR) / "data" / "scenes";
   const Change change = parse_change(
-      R"({"op": "set_photometry", "luminaire": "L1", "photometry": "../photometry/wallwasher_asym.ies"})", "--op",
-      scene, earlier, scenes);
+      R"({"op": "set_photometry", "luminaire": "L1", "photometry": "../photometry/wallwasher_asym.ies"})",
+      "--op", scene, earlier, scenes);
   const auto& c = std::get<SetPhotometry>(change.op);
   ASSERT_TRUE(c.photometry.has_value());
   EXPECT_GT(c.photometry->candela.size(), 10u);

@@ -215,10 +215,9 @@ TEST(ChangeScene, EveryOpIsValidatedAndFilled) {
   const Scene& scene = file.scene;
   const std::vector<Change>& c = file.changes;
   ASSERT_EQ(c.size(), 11u);
-  const std::vector<std::string_view> ops = {"set_reflectance", "scale_flux", "set_spectrum",
-                                             "set_photometry",  "aim",        "set_sun",
-                                             "remove",          "add",        "move",
-                                             "set_sky",         "lumens"};
+  const std::vector<std::string_view> ops = {
+      "set_reflectance", "scale_flux", "set_spectrum", "set_photometry", "aim",   "set_sun",
+      "remove",          "add",        "move",         "set_sky",        "lumens"};
   for (std::size_t i = 0; i < c.size(); ++i) EXPECT_EQ(op_name(c[i].op), ops[i]) << i;
   const auto& reflectance = std::get<SetReflectance>(c[0].op);
   EXPECT_EQ(reflectance.layer, "walls");

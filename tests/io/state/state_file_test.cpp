@@ -44,9 +44,13 @@ void write_text(const std::filesystem::path& path, const std::string& text) {
   std::ofstream(path, std::ios::binary) << text;
 }
 
-std::string read_bytes(const std::filesystem::path& path) { return test::read_text(path); }
+std::string read_bytes(const std::filesystem::path& path) {
+  return test::read_text(path);
+}
 
-bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+bool same_bits(double a, double b) {
+  return std::memcmp(&a, &b, sizeof a) == 0;
+}
 
 void expect_same_mesh(const InteractionMesh* a, const InteractionMesh* b, const std::string& what) {
   ASSERT_EQ(a == nullptr, b == nullptr) << what;
@@ -67,13 +71,17 @@ void expect_same_mesh(const InteractionMesh* a, const InteractionMesh* b, const 
     EXPECT_EQ(std::memcmp(&x.flux_correction, &y.flux_correction, sizeof(float)), 0);
   }
   ASSERT_EQ(a->node_vertices().size(), b->node_vertices().size()) << what;
-  EXPECT_TRUE(std::equal(a->node_vertices().begin(), a->node_vertices().end(), b->node_vertices().begin())) << what;
+  EXPECT_TRUE(
+      std::equal(a->node_vertices().begin(), a->node_vertices().end(), b->node_vertices().begin()))
+      << what;
   ASSERT_EQ(a->positions().size(), b->positions().size()) << what;
   for (std::size_t i = 0; i < a->positions().size(); ++i)
-    for (int k = 0; k < 3; ++k) ASSERT_TRUE(same_bits(a->positions()[i][k], b->positions()[i][k])) << what;
+    for (int k = 0; k < 3; ++k)
+      ASSERT_TRUE(same_bits(a->positions()[i][k], b->positions()[i][k])) << what;
   ASSERT_EQ(a->values().size(), b->values().size()) << what;
   // Every vertex value bit for bit (floats compared as their bytes: NaN-safe, -0 distinct).
-  EXPECT_EQ(std::memcmp(a->values().data(), b->values().data(), a->values().size_bytes()), 0) << what;
+  EXPECT_EQ(std::memcmp(a->values().data(), b->values().data(), a->values().size_bytes()), 0)
+      << what;
 }
 
 // Everything the solver keeps that a change or a later solve reads.
@@ -109,10 +117,13 @@ void expect_same_state(const ImState& a, const ImState& b) {
       EXPECT_TRUE(p.luminaire.frame.nadir() == q.luminaire.frame.nadir());
       EXPECT_TRUE(p.luminaire.frame.c0() == q.luminaire.frame.c0());
       EXPECT_TRUE(p.luminaire.frame.c90() == q.luminaire.frame.c90());
-      EXPECT_TRUE(same_bits(p.luminaire.distribution.total_flux_lm(), q.luminaire.distribution.total_flux_lm()));
-      EXPECT_TRUE(same_bits(p.luminaire.distribution.max_candela(), q.luminaire.distribution.max_candela()));
+      EXPECT_TRUE(same_bits(p.luminaire.distribution.total_flux_lm(),
+                            q.luminaire.distribution.total_flux_lm()));
+      EXPECT_TRUE(same_bits(p.luminaire.distribution.max_candela(),
+                            q.luminaire.distribution.max_candela()));
       EXPECT_EQ(p.luminaire.distribution.data().candela, q.luminaire.distribution.data().candela);
-      EXPECT_EQ(p.luminaire.distribution.data().gamma_deg, q.luminaire.distribution.data().gamma_deg);
+      EXPECT_EQ(p.luminaire.distribution.data().gamma_deg,
+                q.luminaire.distribution.data().gamma_deg);
       EXPECT_EQ(p.luminaire.distribution.data().c_deg, q.luminaire.distribution.data().c_deg);
       EXPECT_TRUE(same_bits(p.luminaire.max_lit_gamma_deg, q.luminaire.max_lit_gamma_deg));
       EXPECT_EQ(p.band_factors, q.band_factors);
@@ -123,10 +134,12 @@ void expect_same_state(const ImState& a, const ImState& b) {
   ASSERT_EQ(a.prepared().sky_spec().has_value(), b.prepared().sky_spec().has_value());
   if (a.prepared().sky_spec()) {
     EXPECT_EQ(a.prepared().sky_spec()->type, b.prepared().sky_spec()->type);
-    EXPECT_TRUE(same_bits(a.prepared().sky_spec()->diffuse_horizontal_lux, b.prepared().sky_spec()->diffuse_horizontal_lux));
+    EXPECT_TRUE(same_bits(a.prepared().sky_spec()->diffuse_horizontal_lux,
+                          b.prepared().sky_spec()->diffuse_horizontal_lux));
     ASSERT_EQ(a.prepared().sky_spec()->sun.has_value(), b.prepared().sky_spec()->sun.has_value());
     if (a.prepared().sky_spec()->sun) {
-      EXPECT_TRUE(same_bits(a.prepared().sky_spec()->sun->altitude_deg, b.prepared().sky_spec()->sun->altitude_deg));
+      EXPECT_TRUE(same_bits(a.prepared().sky_spec()->sun->altitude_deg,
+                            b.prepared().sky_spec()->sun->altitude_deg));
     }
   }
   EXPECT_EQ(a.prepared().sky() == nullptr, b.prepared().sky() == nullptr);
@@ -163,7 +176,8 @@ class StateFileTest : public ::testing::Test {
   }
 
   // Applies one change given as JSON, validated like a scene's change after `earlier`.
-  Change apply(ImState& state, const std::string& json, const std::vector<std::string>& earlier = {}) {
+  Change apply(ImState& state, const std::string& json,
+               const std::vector<std::string>& earlier = {}) {
     Change change = parse_change(json, "--op", state.prepared().scene(), earlier, dir_.path());
     apply_change(state, change, options_);
     return change;
@@ -189,7 +203,8 @@ TEST_F(StateFileTest, RoundTripIsExact) {
   ASSERT_GT(state_->stats().iterations, 3);  // reflections were shot: RM and residues are not empty
   bool rescaled = false;  // a layer whose meshes EnergyConservation rescaled: its scale is kept
   for (std::size_t l = 0; l < state_->layer_count(); ++l)
-    rescaled = rescaled || state_->layer(static_cast<int>(l)).received_lm != state_->layer(static_cast<int>(l)).raw_received_lm;
+    rescaled = rescaled || state_->layer(static_cast<int>(l)).received_lm !=
+                               state_->layer(static_cast<int>(l)).raw_received_lm;
   ASSERT_TRUE(rescaled);
   const auto file = dir_.path() / "solved.state";
   save_state(file, *state_, options_, {});
@@ -234,7 +249,8 @@ TEST_F(StateFileTest, ChangesAfterLoadingEqualChangesStraightAfterTheSolve) {
   EXPECT_EQ(history.size(), ops.size());
   EXPECT_TRUE(state_->prepared().receivers()[2].removed);  // the table
   EXPECT_TRUE(state_->prepared().receivers()[1].removed);  // the occluder, moved
-  EXPECT_EQ(loaded->state->prepared().added_surface_count(), 2);  // the moved occluder and the shelf
+  EXPECT_EQ(loaded->state->prepared().added_surface_count(),
+            2);  // the moved occluder and the shelf
   EXPECT_EQ(loaded->state->prepared().scene().layers.back().name, "shelf");
 }
 
@@ -269,9 +285,12 @@ TEST(StateFile, SkyViewsRoundTripAndServeTheSunChange) {
   ShootingOptions correct_only;
   correct_only.propagate_changes = false;
   const std::string op = R"({"op": "set_sun", "altitude_deg": 40})";
-  apply_change(state, parse_change(op, "--op", state.prepared().scene(), {}, dir.path()), correct_only);
+  apply_change(state, parse_change(op, "--op", state.prepared().scene(), {}, dir.path()),
+               correct_only);
   const std::uint64_t rays_before = loaded.state->stats().rays_cast;
-  apply_change(*loaded.state, parse_change(op, "--op", loaded.state->prepared().scene(), {}, dir.path()), correct_only);
+  apply_change(*loaded.state,
+               parse_change(op, "--op", loaded.state->prepared().scene(), {}, dir.path()),
+               correct_only);
   // The same rays as the state that was never saved: its views were all restored.
   expect_same_state(state, *loaded.state);
   // A state solved without sky views saves none, loads without them, and casts the sky's rays
@@ -282,17 +301,22 @@ TEST(StateFile, SkyViewsRoundTripAndServeTheSunChange) {
   save_state(file, bare, options, {});
   LoadedState bare_loaded = load_state(file);
   const std::uint64_t bare_before = bare_loaded.state->stats().rays_cast;
-  apply_change(*bare_loaded.state, parse_change(op, "--op", bare_loaded.state->prepared().scene(), {}, dir.path()), correct_only);
-  EXPECT_LT(2 * (loaded.state->stats().rays_cast - rays_before), bare_loaded.state->stats().rays_cast - bare_before);
+  apply_change(*bare_loaded.state,
+               parse_change(op, "--op", bare_loaded.state->prepared().scene(), {}, dir.path()),
+               correct_only);
+  EXPECT_LT(2 * (loaded.state->stats().rays_cast - rays_before),
+            bare_loaded.state->stats().rays_cast - bare_before);
   EXPECT_EQ(bare_loaded.state->sky_views(), nullptr);
 }
 
 TEST_F(StateFileTest, NotAStateFile) {
   const auto file = dir_.path() / "scene_as_state.state";
   write_text(file, kScene);
-  EXPECT_EQ(load_error(file), file.string() + ": not an imrad state file (written by imrad solve --save-state)");
+  EXPECT_EQ(load_error(file),
+            file.string() + ": not an imrad state file (written by imrad solve --save-state)");
   write_text(file, "");
-  EXPECT_EQ(load_error(file), file.string() + ": not an imrad state file (written by imrad solve --save-state)");
+  EXPECT_EQ(load_error(file),
+            file.string() + ": not an imrad state file (written by imrad solve --save-state)");
   EXPECT_EQ(load_error(dir_.path() / "missing.state"),
             (dir_.path() / "missing.state").string() + ": cannot open the state file");
 }
@@ -303,10 +327,11 @@ TEST_F(StateFileTest, OtherFormatVersionIsRefused) {
   std::string bytes = read_bytes(file);
   bytes[8] = 6;  // version, little-endian u32 at byte 8: the previous one
   write_text(file, bytes);
-  EXPECT_EQ(load_error(file), file.string() +
-                                  ": state format version 6 is not supported (this build reads version " +
-                                  std::to_string(kStateFormatVersion) + "); "
-                                  "solve the scene again with this build");
+  EXPECT_EQ(load_error(file),
+            file.string() + ": state format version 6 is not supported (this build reads version " +
+                std::to_string(kStateFormatVersion) +
+                "); "
+                "solve the scene again with this build");
 }
 
 TEST_F(StateFileTest, TruncatedAndCorruptFilesAreRefused) {
@@ -314,23 +339,28 @@ TEST_F(StateFileTest, TruncatedAndCorruptFilesAreRefused) {
   save_state(file, *state_, options_, {});
   const std::string bytes = read_bytes(file);
   write_text(file, bytes.substr(0, bytes.size() / 2));
-  EXPECT_EQ(load_error(file), file.string() + ": truncated state file: " + std::to_string(bytes.size() / 2) +
+  EXPECT_EQ(load_error(file), file.string() +
+                                  ": truncated state file: " + std::to_string(bytes.size() / 2) +
                                   " bytes, the header promises " + std::to_string(bytes.size()));
   write_text(file, bytes.substr(0, 20));
-  EXPECT_EQ(load_error(file), file.string() + ": truncated state file: 20 bytes, the header alone has 32");
+  EXPECT_EQ(load_error(file),
+            file.string() + ": truncated state file: 20 bytes, the header alone has 32");
   // A flipped bit in the stored checksum, then deep in the meshes: either the checksum or a
   // consistency check (when the bit lands in an index or a count) refuses the file.
   std::string flipped = bytes;
   flipped[24] ^= 0x01;
   write_text(file, flipped);
-  EXPECT_EQ(load_error(file), file.string() +
-                                  ": corrupt state file: checksum mismatch (the file was altered or "
-                                  "damaged after it was written)");
-  for (const std::size_t at : {bytes.size() / 2, bytes.size() - bytes.size() / 3, bytes.size() - 100}) {
+  EXPECT_EQ(load_error(file),
+            file.string() +
+                ": corrupt state file: checksum mismatch (the file was altered or "
+                "damaged after it was written)");
+  for (const std::size_t at :
+       {bytes.size() / 2, bytes.size() - bytes.size() / 3, bytes.size() - 100}) {
     flipped = bytes;
     flipped[at] ^= 0x10;
     write_text(file, flipped);
-    EXPECT_EQ(load_error(file).rfind(file.string() + ": corrupt state file", 0), 0u) << at << ": " << load_error(file);
+    EXPECT_EQ(load_error(file).rfind(file.string() + ": corrupt state file", 0), 0u)
+        << at << ": " << load_error(file);
   }
 }
 
@@ -343,25 +373,33 @@ TEST_F(StateFileTest, ChangedSceneIsRefusedNamingWhatChanged) {
     t.replace(t.find(from), from.size(), to);
     return t;
   };
-  const std::string prefix = file.string() + ": the scene changed since the state was saved: " + scene_path_.string() + ": ";
-  write_text(scene_path_, edited("\"white\": {\"reflectance\": 0.7}", "\"white\": {\"reflectance\": 0.6}"));
+  const std::string prefix =
+      file.string() + ": the scene changed since the state was saved: " + scene_path_.string() +
+      ": ";
+  write_text(scene_path_,
+             edited("\"white\": {\"reflectance\": 0.7}", "\"white\": {\"reflectance\": 0.6}"));
   EXPECT_EQ(load_error(file), prefix + "material 'white' differs; solve it again");
   write_text(scene_path_, edited("[1.8,1,0.7]", "[1.8,1,0.7],[1.4,0.9,0.7]"));
-  EXPECT_EQ(load_error(file), prefix + "surface " + scene_path_.string() +
-                                  ":/geometry/2 differs (geometry, layer or material); solve it again");
+  EXPECT_EQ(load_error(file),
+            prefix + "surface " + scene_path_.string() +
+                ":/geometry/2 differs (geometry, layer or material); solve it again");
   write_text(scene_path_, edited("\"candela\": 1000", "\"candela\": 999"));
-  EXPECT_EQ(load_error(file), prefix + "luminaire 'bulb' differs (photometry isotropic, position, aim, lumens "
-                                       "or spectrum); solve it again");
+  EXPECT_EQ(load_error(file),
+            prefix +
+                "luminaire 'bulb' differs (photometry isotropic, position, aim, lumens "
+                "or spectrum); solve it again");
   write_text(scene_path_, edited("\"altitude_deg\": 40", "\"altitude_deg\": 41"));
   EXPECT_EQ(load_error(file), prefix + "the sky differs; solve it again");
   // What cannot change the solution does not count: layout, the solver block, grids.
-  write_text(scene_path_, edited("\"min_sample_distance\": 0.2}", "\"min_sample_distance\": 0.3},\n \"grids\": []"));
+  write_text(scene_path_, edited("\"min_sample_distance\": 0.2}",
+                                 "\"min_sample_distance\": 0.3},\n \"grids\": []"));
   EXPECT_EQ(load_error(file), "(loaded)");
   std::filesystem::remove(scene_path_);
-  EXPECT_EQ(load_error(file).rfind(file.string() + ": cannot load the scene the state was solved for: " +
-                                       scene_path_.string() + ": cannot open",
-                                   0),
-            0u)
+  EXPECT_EQ(
+      load_error(file).rfind(file.string() + ": cannot load the scene the state was solved for: " +
+                                 scene_path_.string() + ": cannot open",
+                             0),
+      0u)
       << load_error(file);
 }
 

@@ -22,8 +22,8 @@
 #include <string>
 #include <vector>
 
-#include "tests/io/vtk/sample_result.hpp"
 #include "tests/io/temp_dir.hpp"
+#include "tests/io/vtk/sample_result.hpp"
 
 namespace imrad {
 namespace {

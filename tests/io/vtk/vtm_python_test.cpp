@@ -6,8 +6,8 @@
 #include <string>
 
 #include "io/vtk/vtk_writer.hpp"
-#include "tests/io/vtk/sample_result.hpp"
 #include "tests/io/temp_dir.hpp"
+#include "tests/io/vtk/sample_result.hpp"
 
 namespace imrad {
 namespace {

@@ -28,7 +28,8 @@ TEST(SurfacePoints, LatticeCoversEverySurfaceFromInside) {
     EXPECT_NEAR((p.probe.position - r.pieces[0][0]).dot(r.normal), 0.0, 1e-12);  // on its plane
     EXPECT_EQ(p.probe.normal, r.normal);
     const Vec3& x = p.probe.position;
-    EXPECT_TRUE(x.x() > 0.0 - 1e-12 && x.x() < 3.0 + 1e-12 && x.y() > -1e-12 && x.y() < 2.0 + 1e-12);
+    EXPECT_TRUE(x.x() > 0.0 - 1e-12 && x.x() < 3.0 + 1e-12 && x.y() > -1e-12 &&
+                x.y() < 2.0 + 1e-12);
   }
   for (int count : per_surface) EXPECT_GT(count, 0);
 }

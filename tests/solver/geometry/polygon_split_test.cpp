@@ -1,4 +1,5 @@
-// The one split rule of the bintree (solver/geometry/polygon_split): halves across the longest edge.
+// The one split rule of the bintree (solver/geometry/polygon_split): halves across the longest
+// edge.
 #include "solver/geometry/polygon_split.hpp"
 
 #include <gtest/gtest.h>

@@ -104,7 +104,8 @@ TEST(Shaft, ASegmentMeetsABoxExactlyWhenAPointOfItIsInside) {
     if (trial % 7 == 0) d.x() = 0.0;  // parallel to a slab
     const double t0 = 0.1, t1 = 0.2 + std::abs(u(rng)) / 2.0;
     bool inside = false;
-    for (int i = 0; i <= 2000 && !inside; ++i) inside = c.contains(o + (t0 + (t1 - t0) * i / 2000.0) * d);
+    for (int i = 0; i <= 2000 && !inside; ++i)
+      inside = c.contains(o + (t0 + (t1 - t0) * i / 2000.0) * d);
     const bool answer = segment_meets_box(o, d, t0, t1, c);
     if (inside) {
       EXPECT_TRUE(answer) << trial;
@@ -117,8 +118,10 @@ TEST(Shaft, ASegmentMeetsABoxExactlyWhenAPointOfItIsInside) {
   const Box3 unit = box(0, 0, 0, 1, 1, 1);
   EXPECT_TRUE(segment_meets_box(Vec3(0.5, 0.5, -1.0), Vec3(0, 0, 1), 0.0, 1.0, unit));
   EXPECT_FALSE(segment_meets_box(Vec3(0.5, 0.5, -1.0), Vec3(0, 0, 1), 0.0, 0.99, unit));
-  EXPECT_TRUE(segment_meets_box(Vec3(0.5, 0.5, -1.0), Vec3(0, 0, 1), 0.0, std::numeric_limits<double>::infinity(), unit));
-  EXPECT_FALSE(segment_meets_box(Vec3(1.5, 0.5, -1.0), Vec3(0, 0, 1), 0.0, std::numeric_limits<double>::infinity(), unit));
+  EXPECT_TRUE(segment_meets_box(Vec3(0.5, 0.5, -1.0), Vec3(0, 0, 1), 0.0,
+                                std::numeric_limits<double>::infinity(), unit));
+  EXPECT_FALSE(segment_meets_box(Vec3(1.5, 0.5, -1.0), Vec3(0, 0, 1), 0.0,
+                                 std::numeric_limits<double>::infinity(), unit));
 }
 
 // The boxes of a cuboid's six faces (each flat, grown by a margin).
@@ -140,8 +143,10 @@ TEST(Shaft, TheFacesOfEachBoxOfATableMergeIntoThatBoxAndTheBoxesStayApart) {
   const double margin = 1e-4;
   // A top and four legs, as the data scenes' tables are made.
   std::vector<Box3> faces = face_boxes(Vec3(0.0, 0.0, 0.72), Vec3(1.6, 0.8, 0.76), margin);
-  for (const Vec3& corner : {Vec3(0.0, 0.0, 0.0), Vec3(1.55, 0.0, 0.0), Vec3(0.0, 0.75, 0.0), Vec3(1.55, 0.75, 0.0)})
-    for (const Box3& f : face_boxes(corner, corner + Vec3(0.05, 0.05, 0.72), margin)) faces.push_back(f);
+  for (const Vec3& corner :
+       {Vec3(0.0, 0.0, 0.0), Vec3(1.55, 0.0, 0.0), Vec3(0.0, 0.75, 0.0), Vec3(1.55, 0.75, 0.0)})
+    for (const Box3& f : face_boxes(corner, corner + Vec3(0.05, 0.05, 0.72), margin))
+      faces.push_back(f);
   ASSERT_EQ(faces.size(), 30u);
   const std::vector<Box3> merged = merge_boxes(faces);
   ASSERT_EQ(merged.size(), 5u);
@@ -152,7 +157,8 @@ TEST(Shaft, TheFacesOfEachBoxOfATableMergeIntoThatBoxAndTheBoxesStayApart) {
            (b.max() - top.max()).cwiseAbs().maxCoeff() <= 1.01 * margin;
   }));
   for (const Box3& f : faces)
-    EXPECT_TRUE(std::any_of(merged.begin(), merged.end(), [&](const Box3& b) { return b.contains(f); }));
+    EXPECT_TRUE(
+        std::any_of(merged.begin(), merged.end(), [&](const Box3& b) { return b.contains(f); }));
   // Two bars crossing stay two boxes: their union is mostly empty.
   const std::vector<Box3> cross = {box(0, 0.95, 0, 2, 1.05, 0.1), box(0.95, 0, 0, 1.05, 2, 0.1)};
   EXPECT_EQ(merge_boxes(cross).size(), 2u);

@@ -54,8 +54,8 @@ TEST(LuminaireKernel, OccluderCastsUmbra) {
   const auto caster = make_embree_ray_caster({testing::rect_z(-0.5, -0.5, 0.5, 0.5, 1.0, true)});
   const PointLuminaire lum{Vec3(0, 0, 2), LuminaireFrame(-Vec3::UnitZ(), 0.0),
                            IntensityDistribution(isotropic_photometry(1000.0)), 180.0};
-  std::vector<Vec3> points = {Vec3(0, 0, 0), Vec3(0.9, 0.9, 0), Vec3(0.99, 0, 0),
-                              Vec3(1.01, 0, 0), Vec3(1.5, 1.5, 0)};
+  std::vector<Vec3> points = {Vec3(0, 0, 0), Vec3(0.9, 0.9, 0), Vec3(0.99, 0, 0), Vec3(1.01, 0, 0),
+                              Vec3(1.5, 1.5, 0)};
   std::vector<double> lux(points.size());
   std::uint64_t shadow = 0;
   luminaire_illuminance(lum, points, Vec3::UnitZ(), *caster, 1e-6, lux, shadow);

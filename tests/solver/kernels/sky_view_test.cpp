@@ -140,11 +140,13 @@ TEST(SkyView, AViewRecordedUnderOneSkyGivesAnotherSkyExactly) {
   post_box.min().array() -= 1e-6;
   post_box.max().array() += 1e-6;
   SkyCounters limited_counters;
-  retrace_sky_view(points[0].first, *open, settings, limited, limited_counters, std::span<const Box3>(&post_box, 1));
+  retrace_sky_view(points[0].first, *open, settings, limited, limited_counters,
+                   std::span<const Box3>(&post_box, 1));
   retrace_sky_view(points[0].first, *open, settings, view, counters);
   EXPECT_EQ(blocked(view), 0);
   EXPECT_LT(limited_counters.sky_rays, view.size());
-  EXPECT_GE(limited_counters.sky_rays, static_cast<std::uint64_t>(blocked_by_post));  // those at least
+  EXPECT_GE(limited_counters.sky_rays,
+            static_cast<std::uint64_t>(blocked_by_post));  // those at least
   ASSERT_EQ(limited.size(), view.size());
   for (std::size_t i = 0; i < view.size(); ++i) EXPECT_EQ(limited[i].code, view[i].code);
   std::vector<SkyViewPiece> fresh;

@@ -40,7 +40,8 @@ TEST(VisibleFormFactor, HalfHiddenEmitterGivesTheVisibleHalf) {
   const double visible = visible_form_factor(p, Vec3::UnitZ(), emitter, -Vec3::UnitZ(), *caster,
                                              VisibilitySettings{}, counters);
   // Seen from (0,0,0), the occluder edge x = 0 at z = 1.999 projects to x = 0 on the emitter.
-  const double expected = point_polygon_form_factor(p, Vec3::UnitZ(), rect_z(0, -0.5, 0.5, 0.5, 2.0, false));
+  const double expected =
+      point_polygon_form_factor(p, Vec3::UnitZ(), rect_z(0, -0.5, 0.5, 0.5, 2.0, false));
   EXPECT_NEAR(visible, expected, 0.02 * expected);
   EXPECT_GT(counters.pieces_split, 0u);
 }

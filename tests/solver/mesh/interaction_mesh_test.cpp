@@ -7,7 +7,9 @@
 namespace imrad {
 namespace {
 
-double linear(const Vec3& p) { return 3.0 + 2.0 * p.x() - 5.0 * p.y(); }
+double linear(const Vec3& p) {
+  return 3.0 + 2.0 * p.x() - 5.0 * p.y();
+}
 
 TEST(Wachspress, ReproducesLinearFieldsOnConvexPolygons) {
   const std::vector<Polygon> polygons = {

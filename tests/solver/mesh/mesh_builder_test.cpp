@@ -19,7 +19,8 @@ TEST(MeshBuilder, LinearIlluminanceNeedsNoRefinement) {
   FunctionSource source([](const Vec3& p) { return 100.0 + 40.0 * p.x() - 25.0 * p.y(); });
   RefinementSettings settings;
   MeshBuildCounters counters;
-  const InteractionMesh mesh = build_interaction_mesh(kFloor, Vec3::UnitZ(), source, settings, counters);
+  const InteractionMesh mesh =
+      build_interaction_mesh(kFloor, Vec3::UnitZ(), source, settings, counters);
   EXPECT_EQ(mesh.nodes().size(), 1u);
   EXPECT_GT(counters.sample_points, 0u);  // the criterion was actually tested
   EXPECT_LE(counters.sample_points, static_cast<std::uint64_t>(settings.max_samples_per_patch));
@@ -32,7 +33,8 @@ TEST(MeshBuilder, RefinesAlongAShadowEdgeAndNotOverSmoothLight) {
   RefinementSettings settings;
   settings.min_sample_distance_m = 0.05;
   MeshBuildCounters counters;
-  const InteractionMesh mesh = build_interaction_mesh(kFloor, Vec3::UnitZ(), source, settings, counters);
+  const InteractionMesh mesh =
+      build_interaction_mesh(kFloor, Vec3::UnitZ(), source, settings, counters);
   int max_depth_at_edge = 0, max_depth_away = 0;
   double largest_at_edge = 0.0, largest_away = 0.0;
   mesh.for_each_leaf([&](std::size_t leaf) {
@@ -65,7 +67,8 @@ TEST(MeshBuilder, RespectsMaxSamplesPerPatch) {
   settings.max_samples_per_patch = 5;
   settings.relative_error = 0.5;  // a loose threshold: the root passes
   MeshBuildCounters counters;
-  const InteractionMesh mesh = build_interaction_mesh(kFloor, Vec3::UnitZ(), source, settings, counters);
+  const InteractionMesh mesh =
+      build_interaction_mesh(kFloor, Vec3::UnitZ(), source, settings, counters);
   ASSERT_EQ(mesh.nodes().size(), 1u);
   EXPECT_EQ(counters.sample_points, 5u);
   EXPECT_EQ(mesh.node(0).samples, 5u);
@@ -78,7 +81,8 @@ TEST(MeshBuilder, QuadraticLightConvergesToThreshold) {
   RefinementSettings settings;
   settings.min_sample_distance_m = 0.02;
   MeshBuildCounters counters;
-  const InteractionMesh mesh = build_interaction_mesh(kFloor, Vec3::UnitZ(), source, settings, counters);
+  const InteractionMesh mesh =
+      build_interaction_mesh(kFloor, Vec3::UnitZ(), source, settings, counters);
   EXPECT_GT(mesh.leaf_count(), 4u);
   double worst = 0.0;
   mesh.for_each_leaf([&](std::size_t leaf) {
@@ -131,15 +135,17 @@ TEST(MeshBuilder, ARebuildKeepsThePatchesAChangeCannotReachAndEqualsAFullBuild) 
   settings.min_sample_distance_m = 0.02;
   MeshBuildCounters counters;
   FunctionSource old_source(before), full_source(after), rebuild_source(after);
-  const InteractionMesh old = build_interaction_mesh(kFloor, Vec3::UnitZ(), old_source, settings, counters);
-  const InteractionMesh full = build_interaction_mesh(kFloor, Vec3::UnitZ(), full_source, settings, counters);
+  const InteractionMesh old =
+      build_interaction_mesh(kFloor, Vec3::UnitZ(), old_source, settings, counters);
+  const InteractionMesh full =
+      build_interaction_mesh(kFloor, Vec3::UnitZ(), full_source, settings, counters);
   const auto unchanged = [&](const Polygon& polygon) {
     Box3 b;
     for (const Vec3& v : polygon) b.extend(v);
     return !b.intersects(changed);
   };
-  const InteractionMesh rebuilt =
-      rebuild_interaction_mesh(old, kFloor, Vec3::UnitZ(), rebuild_source, settings, counters, unchanged);
+  const InteractionMesh rebuilt = rebuild_interaction_mesh(
+      old, kFloor, Vec3::UnitZ(), rebuild_source, settings, counters, unchanged);
   EXPECT_GT(full.nodes().size(), old.nodes().size());  // the shadow was refined
   EXPECT_EQ(rebuilt.nodes().size(), full.nodes().size());
   EXPECT_LT(rebuild_source.evaluated, full_source.evaluated / 2) << full_source.evaluated;

@@ -15,8 +15,8 @@ namespace imrad {
 namespace {
 
 using testing::bump;
-using testing::FunctionSource;
 using testing::flux;
+using testing::FunctionSource;
 using testing::step;
 
 const std::vector<Polygon> kFloor = {testing::rect_z(0, 0, 2, 1, 0, true)};
@@ -34,7 +34,6 @@ double value(const InteractionMesh& m, const Vec3& p) {
   m.interpolate(m.find_leaf(0, p), p, std::span<double>(&v, 1));
   return v;
 }
-
 
 TEST(MeshSum, IsTheUnionOfBothTreesAndTheSumOfBothFields) {
   const InteractionMesh a = build(bump);

@@ -43,8 +43,7 @@ TEST(EmbreeRayCaster, FanTrianglesOfAPentagonMapBackToOnePolygon) {
   const auto caster = make_embree_ray_caster({rect_z(5, 5, 6, 6, 0, true), pentagon});
   std::vector<ShadowRay> rays;
   for (double x : {0.2, 1.0, 2.0, 1.0, -0.2})
-    for (double y : {0.2, 1.0, 1.8})
-      rays.push_back({Vec3(x, y, 1.0), Vec3(0, 0, -1), 0.0, 5.0});
+    for (double y : {0.2, 1.0, 1.8}) rays.push_back({Vec3(x, y, 1.0), Vec3(0, 0, -1), 0.0, 5.0});
   std::vector<RayHit> hits(rays.size());
   caster->intersect(rays, hits);
   for (std::size_t i = 0; i < rays.size(); ++i) {

@@ -15,8 +15,8 @@ namespace imrad {
 namespace {
 
 using testing::bump;
-using testing::FunctionSource;
 using testing::flux;
+using testing::FunctionSource;
 using testing::step;
 
 ReceiverSurface floor_receiver(double rho) {

@@ -50,7 +50,8 @@ TEST(FacingPlates, MeanIlluminanceIsExitanceTimesFormFactor) {
   const double mean = weighted_flux_lm(*m, {1.0}, {1.0});
   // F = 0.19982; the mesh holds exact values at its vertices, its linear reconstruction
   // meets the 1% criterion, and the area mean of a smooth field is far better than that.
-  EXPECT_NEAR(mean, 1000.0 * testing::parallel_plates(1, 1, 1), 0.002 * 1000.0 * testing::parallel_plates(1, 1, 1));
+  EXPECT_NEAR(mean, 1000.0 * testing::parallel_plates(1, 1, 1),
+              0.002 * 1000.0 * testing::parallel_plates(1, 1, 1));
 }
 
 }  // namespace
