@@ -148,7 +148,24 @@ void EmitterIlluminance::gather_surface(const EmitterSurfaceTree& tree, const Ve
       continue;
     const Vec3 to_node = node.centroid - point;
     const double distance = to_node.norm();
-    const bool far = node.diameter_m < gather_.far_ratio * distance;
+    const double relative_size = node.diameter_m / distance;
+    const bool small = relative_size < gather_.far_ratio;
+    const bool uniform = uniform_enough(node.max_exitance_lm_m2 - node.min_exitance_lm_m2,
+                                        relative_size, node.abs_exitance_lm_m2);
+    // A small node of a reflecting surface: visibility from one ray to its centroid. Its
+    // light is its mean exitance times its form factor when the exitance is uniform enough;
+    // otherwise the sum over its uniform parts (form factors only, no more rays), so that
+    // where the bright part is also the nearest it is weighted as such.
+    if (small && !tree.luminous && !uniform) {
+      if (point_polygon_form_factor(point, normal_, node.polygon) <= 0.0) continue;
+      const ShadowRay ray{point, to_node / distance, visibility_.ray_epsilon_m,
+                          distance - visibility_.ray_epsilon_m};
+      ++shadow_rays_;
+      if (rays_.occluded(ray)) continue;
+      add_unoccluded_parts(tree, node, point, out);
+      continue;
+    }
+    const bool far = small && uniform;
     // Luminous surfaces carry direct light: their visibility is always resolved by
     // subdivision, never by a single ray.
     const bool one_ray = far && !tree.luminous;
@@ -189,6 +206,76 @@ void EmitterIlluminance::gather_surface(const EmitterSurfaceTree& tree, const Ve
   }
 }
 
+bool EmitterIlluminance::uniform_enough(double spread_lm_m2, double relative_size,
+                                        double abs_exitance_lm_m2) const {
+  // ∫ (M − M̄) K dA over a part grows with the exitance's spread and with the kernel's
+  // variation over it, both in proportion to its size: (spread / |M̄|) (size / distance)².
+  return spread_lm_m2 * relative_size * relative_size <= gather_.uniformity * abs_exitance_lm_m2;
+}
+
+void EmitterIlluminance::add_unoccluded_parts(const EmitterSurfaceTree& tree,
+                                              const EmitterTreeNode& top, const Vec3& point,
+                                              std::span<double> out) {
+  const auto nb = static_cast<std::size_t>(bands_);
+  parts_.clear();
+  parts_.push_back(&top);
+  while (!parts_.empty()) {
+    const EmitterTreeNode& node = *parts_.back();
+    parts_.pop_back();
+    if (node.abs_exitance_lm_m2 <= 0.0) continue;
+    const double relative_size = node.diameter_m / (node.centroid - point).norm();
+    const bool uniform = uniform_enough(node.max_exitance_lm_m2 - node.min_exitance_lm_m2,
+                                        relative_size, node.abs_exitance_lm_m2);
+    if (!uniform && node.first_child >= 0) {
+      parts_.push_back(&tree.nodes[static_cast<std::size_t>(node.first_child)]);
+      parts_.push_back(&tree.nodes[static_cast<std::size_t>(node.first_child + 1)]);
+      continue;
+    }
+    if (!uniform && !node.vertex_exitance_bands.empty()) {
+      add_unoccluded_leaf(tree, node, point, out);
+      continue;
+    }
+    const double ff = point_polygon_form_factor(point, normal_, node.polygon);
+    if (ff <= 0.0) continue;
+    for (std::size_t b = 0; b < nb; ++b) out[b] += node.exitance_bands[b] * ff;
+  }
+}
+
+void EmitterIlluminance::add_unoccluded_leaf(const EmitterSurfaceTree& tree,
+                                             const EmitterTreeNode& leaf, const Vec3& point,
+                                             std::span<double> out) {
+  // The exitance is linear over the leaf: split until each piece is uniform enough, each at
+  // the exitance interpolated at its centroid.
+  const auto nb = static_cast<std::size_t>(bands_);
+  const std::size_t nv = leaf.polygon.size();
+  std::vector<double> weights(nv);
+  const double leaf_spread = leaf.max_exitance_lm_m2 - leaf.min_exitance_lm_m2;
+  std::vector<std::pair<Polygon, int>> pieces{{leaf.polygon, 0}};
+  while (!pieces.empty()) {
+    auto [polygon, depth] = std::move(pieces.back());
+    pieces.pop_back();
+    const Vec3 c = polygon_centroid(polygon);
+    const double size = polygon_diameter(polygon);
+    const double relative_size = size / (c - point).norm();
+    if (!uniform_enough(leaf_spread * size / leaf.diameter_m, relative_size,
+                        leaf.abs_exitance_lm_m2) &&
+        depth < gather_.near_max_depth) {
+      PolygonSplit halves = split_across_longest_edge(polygon, tree.normal);
+      pieces.emplace_back(std::move(halves.first), depth + 1);
+      pieces.emplace_back(std::move(halves.second), depth + 1);
+      continue;
+    }
+    const double ff = point_polygon_form_factor(point, normal_, polygon);
+    if (ff <= 0.0) continue;
+    wachspress_weights(leaf.polygon, tree.normal, c, weights);
+    for (std::size_t b = 0; b < nb; ++b) {
+      double m = 0.0;
+      for (std::size_t v = 0; v < nv; ++v) m += weights[v] * leaf.vertex_exitance_bands[v * nb + b];
+      out[b] += (tree.signed_exitance ? m : std::max(0.0, m)) * ff;
+    }
+  }
+}
+
 void EmitterIlluminance::gather_near_leaf(const EmitterSurfaceTree& tree,
                                           const EmitterTreeNode& leaf, const Vec3& point,
                                           std::span<double> out) {
@@ -203,6 +290,7 @@ void EmitterIlluminance::gather_near_leaf(const EmitterSurfaceTree& tree,
     int depth;
   };
   std::vector<Piece> pieces{{leaf.polygon, 0}};
+  const double leaf_spread = leaf.max_exitance_lm_m2 - leaf.min_exitance_lm_m2;
   while (!pieces.empty()) {
     Piece piece = std::move(pieces.back());
     pieces.pop_back();
@@ -215,7 +303,12 @@ void EmitterIlluminance::gather_near_leaf(const EmitterSurfaceTree& tree,
     const Vec3 to_piece = c - point;
     const double distance = to_piece.norm();
     const double size = polygon_diameter(piece.polygon);
-    if (size >= gather_.far_ratio * distance && piece.depth < gather_.near_max_depth) {
+    // The exitance is linear over the leaf: a piece's spread is the leaf's in proportion.
+    const double spread = leaf_spread * size / leaf.diameter_m;
+    const double relative_size = size / distance;
+    const bool far = relative_size < gather_.far_ratio &&
+                     uniform_enough(spread, relative_size, leaf.abs_exitance_lm_m2);
+    if (!far && piece.depth < gather_.near_max_depth) {
       PolygonSplit halves = split_across_longest_edge(piece.polygon, tree.normal);
       pieces.push_back(Piece{std::move(halves.first), piece.depth + 1});
       pieces.push_back(Piece{std::move(halves.second), piece.depth + 1});

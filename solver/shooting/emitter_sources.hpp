@@ -53,6 +53,23 @@ struct GatherSettings {
   // formula on its polygon at its mean exitance, one shadow ray to its centroid); closer
   // leaves get the subdivided-visibility kernel.
   double far_ratio = 0.5;
+  // ... and at its mean exitance only when that is uniform enough over it:
+  // (max − min) (diameter / distance)² ≤ uniformity · mean |M|. Else the node still takes one
+  // shadow ray, and its light is Σ M F over its parts that are uniform enough (form factors
+  // only). Mean exitance times the form factor misses ∫ (M − M̄) K dA, which grows with the
+  // exitance's spread and the kernel's variation over the node; where the bright part of an
+  // emitter is also the nearest (a luminaire's pool of light seen from above) the loss is
+  // one-sided and biases interreflected light low (docs/maintainer/method.md).
+  double uniformity = 0.02;
+
+  // The rule tightens with the refinement threshold, so the gather converges as the settings
+  // do: uniformity = kUniformityPerError × relative_error (0.02 at the default 1%).
+  static constexpr double kUniformityPerError = 2.0;
+  static GatherSettings for_relative_error(double relative_error) {
+    GatherSettings g;
+    g.uniformity = kUniformityPerError * relative_error;
+    return g;
+  }
   // Near leaves are subdivided (exitance interpolated linearly) down to far pieces, at most
   // this deep.
   int near_max_depth = 24;
@@ -90,6 +107,13 @@ class EmitterIlluminance final : public PointIlluminance {
   void gather_surface(const EmitterSurfaceTree& tree, const Vec3& point, std::span<double> out);
   void gather_near_leaf(const EmitterSurfaceTree& tree, const EmitterTreeNode& leaf,
                         const Vec3& point, std::span<double> out);
+  bool uniform_enough(double spread_lm_m2, double relative_size, double abs_exitance_lm_m2) const;
+  // Σ M F over the parts of `top` (a node seen through one ray) whose exitance is uniform
+  // enough: form factors only.
+  void add_unoccluded_parts(const EmitterSurfaceTree& tree, const EmitterTreeNode& top,
+                            const Vec3& point, std::span<double> out);
+  void add_unoccluded_leaf(const EmitterSurfaceTree& tree, const EmitterTreeNode& leaf,
+                           const Vec3& point, std::span<double> out);
 
   int bands_;
   Vec3 normal_;
@@ -105,6 +129,7 @@ class EmitterIlluminance final : public PointIlluminance {
   SkyViewCache::Shard* sky_view_shard_ = nullptr;  // the receiver's views, when kept
   std::vector<SkyViewPiece> sky_view_;
   std::vector<std::int32_t> stack_;
+  std::vector<const EmitterTreeNode*> parts_;
   const ObjectShadowCaster* through_rays_ = nullptr;  // null: a whole gather
   Box3 receiver_box_;                                 // empty for a probe
 };

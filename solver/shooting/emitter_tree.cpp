@@ -52,7 +52,7 @@ EmitterSurfaceTree build_tree(int surface_id, const Vec3& normal,
             e_bands[b] += (k < positive ? 1.0 : -1.0) * u.values[(k * nv + v) * nb + b];
         // |M| band by band: a change of spectrum at the same lumens is photometrically
         // near zero while each band changes.
-        double vertex_abs_lux = 0.0;
+        double vertex_abs_lux = 0.0, vertex_lux = 0.0;
         for (std::size_t b = 0; b < nb; ++b) {
           double m = reflectance[b] * e_bands[b] + emitted_exitance[b];
           if (part == DeltaPart::positive) m = std::max(m, 0.0);
@@ -60,8 +60,11 @@ EmitterSurfaceTree build_tree(int surface_id, const Vec3& normal,
           e.vertex_exitance_bands[v * nb + b] = m;
           e.exitance_bands[b] += m / static_cast<double>(nv);
           vertex_abs_lux += weights[b] * std::abs(m);
+          vertex_lux += weights[b] * m;
         }
         e.abs_exitance_lm_m2 += vertex_abs_lux / static_cast<double>(nv);
+        e.min_exitance_lm_m2 = v == 0 ? vertex_lux : std::min(e.min_exitance_lm_m2, vertex_lux);
+        e.max_exitance_lm_m2 = v == 0 ? vertex_lux : std::max(e.max_exitance_lm_m2, vertex_lux);
       }
     } else {
       const auto& a = out.nodes[static_cast<std::size_t>(u.first_child)];
@@ -74,6 +77,8 @@ EmitterSurfaceTree build_tree(int surface_id, const Vec3& normal,
       e.abs_exitance_lm_m2 =
           area > 0.0 ? (a.abs_exitance_lm_m2 * a.area_m2 + c.abs_exitance_lm_m2 * c.area_m2) / area
                      : 0.0;
+      e.min_exitance_lm_m2 = std::min(a.min_exitance_lm_m2, c.min_exitance_lm_m2);
+      e.max_exitance_lm_m2 = std::max(a.max_exitance_lm_m2, c.max_exitance_lm_m2);
     }
     for (std::size_t b = 0; b < nb; ++b) e.exitance_lm_m2 += weights[b] * e.exitance_bands[b];
   }
@@ -119,6 +124,9 @@ void scale_exitance(EmitterSurfaceTree& tree, double factor) {
     for (double& v : n.vertex_exitance_bands) v *= factor;
     n.exitance_lm_m2 *= factor;
     n.abs_exitance_lm_m2 *= std::abs(factor);
+    n.min_exitance_lm_m2 *= factor;
+    n.max_exitance_lm_m2 *= factor;
+    if (factor < 0.0) std::swap(n.min_exitance_lm_m2, n.max_exitance_lm_m2);
   }
   for (double& v : tree.flux_bands) v *= factor;
   tree.flux_lm *= factor;

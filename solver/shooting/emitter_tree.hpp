@@ -18,6 +18,10 @@ struct EmitterTreeNode {
   std::vector<double> exitance_bands;  // mean over the node, lm/m² per band
   double exitance_lm_m2 = 0.0;         // photometric
   double abs_exitance_lm_m2 = 0.0;     // mean of Σ_b w_b |M_b|: zero when nothing is sent
+  // The least and the largest photometric exitance at the vertices of the node's leaves: how
+  // far the node is from uniform, which its mean exitance ignores.
+  double min_exitance_lm_m2 = 0.0;
+  double max_exitance_lm_m2 = 0.0;
   std::int32_t first_child = -1;
   // Leaves: the exitance at each vertex (vertex × bands), for near-field gathers that follow
   // its linear variation.

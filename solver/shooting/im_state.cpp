@@ -10,7 +10,9 @@
 
 namespace imrad {
 
-ImState::ImState(const Scene& scene, const SolverSettings& settings) : prepared_(scene, settings) {
+ImState::ImState(const Scene& scene, const SolverSettings& settings)
+    : prepared_(scene, settings),
+      gather_(GatherSettings::for_relative_error(settings.relative_error)) {
   prepared_.report(stats_);
   layers_.resize(prepared_.layer_count());
   resize_tables(0, 0);

@@ -54,6 +54,8 @@ class ImState {
 
   const PreparedScene& prepared() const { return prepared_; }
   const GatherSettings& gather() const { return gather_; }
+  // For comparisons and tests: another gather rule than the one the settings give.
+  void set_gather(const GatherSettings& gather) { gather_ = gather; }
 
   std::size_t layer_count() const { return layers_.size(); }
   const LayerRecord& layer(int l) const { return layers_[static_cast<std::size_t>(l)]; }

@@ -70,10 +70,10 @@ TEST(PartialReshoot, RecomputedReceiversRepeatTheLayersLatestShot) {
   ImState state(scene, scene.solver);
   solve(state, ShootingOptions{});
   const int box = scene.find_layer("box");
-  // The walls' meshes were rescaled (by ~1.2% here): without their scale the recomputed
-  // meshes would come out that much dark; from the current meshes instead of RM (other layers
-  // shot after the walls) they would differ too.
-  ASSERT_GT(std::abs(state.layer(box).kernel_scale() - 1.0), 1e-3);
+  // The walls' meshes were rescaled (by ~0.09% here): without their scale the recomputed
+  // meshes would come out that much dark, 900 times the tolerance below; from the current
+  // meshes instead of RM (other layers shot after the walls) they would differ too.
+  ASSERT_GT(std::abs(state.layer(box).kernel_scale() - 1.0), 1e-4);
   const std::vector<double> before = mesh_fluxes(state);
   // Half the receivers recomputed whole, half kept (all recomputed, the balance after the
   // rebuild would restore a missing scale).
@@ -81,7 +81,7 @@ TEST(PartialReshoot, RecomputedReceiversRepeatTheLayersLatestShot) {
   for (std::size_t i = 0; i < half.size(); i += 2) half[i] = 1;
   reshoot_receivers(state, box, half, [](std::size_t, const Polygon&) { return false; });
   // The same sample points, emission and scale: equal to rounding (vertex values are floats,
-  // 6e-8 each; the balance factor after the rebuild is 1 up to it), against ~0.6% for a
+  // 6e-8 each; the balance factor after the rebuild is 1 up to it), against ~0.09% for a
   // missing scale.
   expect_same_fluxes(mesh_fluxes(state), before, 1e-6);
 }
