@@ -90,6 +90,15 @@ if(IMRAD_WITH_VTK)
                      --work ${PARAVIEW_WORK} --every 3)
     set_tests_properties(ParaView.OpensEveryOutputFile PROPERTIES LABELS paraview TIMEOUT 600
                          FIXTURES_SETUP paraview_output)
+    # Every field after each dynamic change (move, remove, add, sun, ...): finite, non-negative
+    # illuminances and luminances in result.vtm, interaction_meshes.vtm and every time step.
+    add_test(NAME ParaView.EveryFieldStaysPhysicalAfterTheChanges
+             COMMAND ${IMRAD_CHECK_PYTHON} ${PROJECT_SOURCE_DIR}/viz/paraview/check_outputs.py
+                     --imrad $<TARGET_FILE:imrad>
+                     --scene ${PROJECT_SOURCE_DIR}/data/scenes/daylit_office_changes.json
+                     --work ${CMAKE_CURRENT_BINARY_DIR}/paraview_check_changes --every 0)
+    set_tests_properties(ParaView.EveryFieldStaysPhysicalAfterTheChanges PROPERTIES
+                         LABELS paraview TIMEOUT 600)
     if(IMRAD_PVPYTHON)
       add_test(NAME ParaView.FiguresScript
                COMMAND ${IMRAD_PVPYTHON} ${PROJECT_SOURCE_DIR}/viz/paraview/imrad_figures.py

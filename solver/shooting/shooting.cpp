@@ -151,8 +151,13 @@ double shoot_layer_delta(ImState& state, int l, double threshold,
                      : std::move(outcomes[i].mesh);
     });
   }
+  // IM(l,R) is light, never negative: where a decrease (a shadow cast, a sun patch gone)
+  // is interpolated on other vertices than the light it takes away, the sum can undershoot.
   for (std::size_t i = 0; i < receivers.size(); ++i)
-    if (sums[i]) state.set_mesh(l, receivers[i].surface_id, std::move(sums[i]));
+    if (sums[i]) {
+      sums[i]->clamp_to_non_negative();
+      state.set_mesh(l, receivers[i].surface_id, std::move(sums[i]));
+    }
   update_residues_after_shot(state, l);
   layer.shots += 1;
   layer.last_threshold = threshold;

@@ -3,6 +3,8 @@
 // surfaces (both solutions are converged to 2e-3; each is within ~0.5% of the truth).
 #include <gtest/gtest.h>
 
+#include <iostream>
+
 #include <cmath>
 
 #include "solver/dynamic/change_ops.hpp"
@@ -48,14 +50,57 @@ std::vector<ProbePoint> probes() {
 
 using testing::rms_relative;
 
+// Every IM(E,R) holds light: no vertex value below zero, in any band (what result.vtm and
+// interaction_meshes.vtm show is interpolated from these with non-negative weights).
+void expect_no_negative_light(const ImState& state, const std::string& what) {
+  for (std::size_t l = 0; l < state.layer_count(); ++l)
+    for (const ReceiverSurface& r : state.prepared().receivers())
+      if (const InteractionMesh* m = state.mesh(static_cast<int>(l), r.surface_id)) {
+        float least = 0.0F;
+        for (float v : m->values()) least = std::min(least, v);
+        EXPECT_GE(least, 0.0F) << what << ": IM(" << l << ", " << r.surface_id << ")";
+      }
+}
+
+// Per receiving surface, the area-mean illuminance Σ_E ∫ IM(E,R) dA / A of the changed state
+// against the scratch solve (surface ids agree: changes append, the scratch scenes too).
+void expect_surfaces_match(const ImState& changed, const ImState& scratch,
+                           const std::string& what) {
+  const auto mean_lux = [](const ImState& s, const ReceiverSurface& r) {
+    double flux = 0.0;
+    for (std::size_t l = 0; l < s.layer_count(); ++l)
+      if (const InteractionMesh* m = s.mesh(static_cast<int>(l), r.surface_id))
+        flux += weighted_flux_lm(
+            *m, std::vector<double>(static_cast<std::size_t>(s.prepared().bands()), 1.0),
+            s.prepared().photopic_weights());
+    return flux / r.area_m2;
+  };
+  double worst = 0.0;
+  for (const ReceiverSurface& r : scratch.prepared().receivers()) {
+    if (!r.active() ||
+        static_cast<std::size_t>(r.surface_id) >= changed.prepared().receivers().size())
+      continue;
+    const ReceiverSurface& c =
+        changed.prepared().receivers()[static_cast<std::size_t>(r.surface_id)];
+    if (!c.active()) continue;
+    const double expected = mean_lux(scratch, r), got = mean_lux(changed, c);
+    if (expected <= 0.0) continue;
+    worst = std::max(worst, std::abs(got / expected - 1.0));
+  }
+  std::cout << "[ measured ] " << what << ": worst surface area-mean " << 100.0 * worst
+            << "% from scratch\n";
+}
+
 void expect_matches_scratch(const Scene& before, const Scene& after, const Change& change,
                             bool expect_no_recompute) {
   ImState state(before, before.solver);
   solve(state, ShootingOptions{});
   const ChangeStats cs = apply_change(state, change, ShootingOptions{});
+  expect_no_negative_light(state, std::string(op_name(change.op)));
   ImState scratch(after, after.solver);
   solve(scratch, ShootingOptions{});
   const double rms = rms_relative(probe(state, probes()), probe(scratch, probes()));
+  expect_surfaces_match(state, scratch, std::string(op_name(change.op)));
   EXPECT_LT(rms, 0.01) << op_name(change.op);
   if (expect_no_recompute) {
     EXPECT_EQ(cs.meshes_recomputed, 0)
@@ -126,6 +171,7 @@ TEST(DynamicChanges, SetSpectrumScalesEachBandAndMatchesScratch) {
   ASSERT_EQ(state.prepared().bands(), 3);
   const std::vector<double> was = received_per_band(state);
   const ChangeStats cs = apply_change(state, c, ShootingOptions{});
+  expect_no_negative_light(state, "set_spectrum");
   EXPECT_EQ(cs.meshes_recomputed, 0);  // scaling only (paper §3.1)
   EXPECT_GT(cs.meshes_scaled, 0);
   ImState scratch(after, after.solver);
@@ -155,6 +201,7 @@ TEST(DynamicChanges, DeltaPropagationAtHighReflectanceDeliversTheWholeChange) {
   ImState state(before, before.solver);
   solve(state, ShootingOptions{});
   const ChangeStats cs = apply_change(state, c, ShootingOptions{});
+  expect_no_negative_light(state, "scale_flux at rho 0.7");
   EXPECT_GT(cs.delta_shots, 5);
   ImState scratch(after, after.solver);
   solve(scratch, ShootingOptions{});
@@ -289,6 +336,7 @@ TEST(DynamicChanges, AddReshootsOnlyTheLayersThatReachIt) {
   const int down_shots = state.layer(down).shots, box_shots = state.layer(box).shots;
   ASSERT_EQ(down_shots, 1);
   apply_change(state, c, ShootingOptions{});
+  expect_no_negative_light(state, "add");
   EXPECT_EQ(state.layer(down).shots, down_shots);  // shot at the shelf only, not re-shot
   EXPECT_EQ(state.mesh(down, static_cast<int>(after.surfaces.size() - 1)), nullptr);
   EXPECT_GT(state.layer(box).shots, box_shots);
@@ -340,6 +388,7 @@ TEST(DynamicChanges, AddSparesTheLayersWhoseLightCannotGetThere) {
   const InteractionMesh* east_a = state.mesh(lamp_a, 5);
   ASSERT_TRUE(floor_a && north_a && east_a);
   const ChangeStats cs = apply_change(state, c, ShootingOptions{});
+  expect_no_negative_light(state, "move");
   // Its light reaches the shelf: it lights it and recomputes where the shelf shadows, only.
   EXPECT_NE(state.mesh(lamp_a, static_cast<int>(after.surfaces.size() - 1)), nullptr);
   EXPECT_NE(state.mesh(lamp_a, 0), floor_a);
@@ -382,6 +431,7 @@ TEST(DynamicChanges, ASequenceOfMixedChangesMatchesScratch) {
   b = ScaleFlux{"lamp2", "", 2.0};
   r = RemoveLayer{"table"};
   for (const Change* c : {&a, &b, &r}) apply_change(state, *c, ShootingOptions{});
+  expect_no_negative_light(state, "sequence");
   ImState scratch(after, after.solver);
   solve(scratch, ShootingOptions{});
   EXPECT_LT(rms_relative(probe(state, probes()), probe(scratch, probes())), 0.01);
@@ -401,6 +451,7 @@ TEST(DynamicChanges, ADimmedLuminaireKeepsItsFluxWhenItsPhotometryChanges) {
   swap = SetPhotometry{"lamp", "", lambertian_photometry(400.0)};
   apply_change(state, dim, ShootingOptions{});
   apply_change(state, swap, ShootingOptions{});
+  expect_no_negative_light(state, "set_photometry after scale_flux");
   EXPECT_NEAR(state.sources(lamp).luminaires.at(0).luminaire.distribution.total_flux_lm(),
               0.5 * flux, 1e-9 * flux);
   Scene after = office();
