@@ -8,7 +8,7 @@
 #include "apps/commands.hpp"
 #include "apps/size_option.hpp"
 #include "io/input_error.hpp"
-#include "viz/camera_preset.hpp"
+#include "viz/base/camera_preset.hpp"
 #include "viz/render/renderer.hpp"
 
 namespace imrad {

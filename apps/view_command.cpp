@@ -19,7 +19,7 @@
 #include "io/scene/scene_loader.hpp"
 #include "solver/shooting/im_state.hpp"
 #include "solver/shooting/shooting.hpp"
-#include "viz/camera_preset.hpp"
+#include "viz/base/camera_preset.hpp"
 #include "viz/live_viewer.hpp"
 #include "viz/viewer.hpp"
 

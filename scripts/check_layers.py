@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Checks the include graph between the folders of the tree: no folder of solver/ or io/
+"""Checks the include graph between the folders of the tree: no folder of solver/, io/ or viz/
 includes a folder that includes it back (directly or through others), and the top-level rooms
 include only downwards (apps -> viz -> io -> solver). The compiler already refuses an upward
 include between libraries (cmake/layers.cmake); this also sees the folders inside one.
@@ -10,7 +10,7 @@ import sys
 
 ROOT = pathlib.Path(sys.argv[1] if len(sys.argv) > 1 else pathlib.Path(__file__).parent.parent)
 ROOMS = ["solver", "io", "viz", "apps"]  # each may include only those before it (and itself)
-ACYCLIC = ("solver", "io")  # rooms whose folders form no cycle
+ACYCLIC = ("solver", "io", "viz")  # rooms whose folders form no cycle
 INCLUDE = re.compile(r'^\s*#\s*include\s+"([^"]+)"', re.M)
 
 

@@ -123,7 +123,7 @@ if(IMRAD_WITH_VTK)
   endif()
 endif()
 
-# The include graph between folders (scripts/check_layers.py): no cycle inside solver/ or io/.
+# The include graph between folders (scripts/check_layers.py): no cycle inside solver/, io/, viz/.
 find_program(IMRAD_PYTHON3 python3)
 if(IMRAD_PYTHON3)
   add_test(NAME Layers.NoFolderIncludesOneThatIncludesItBack

@@ -21,8 +21,8 @@
 #include <stdexcept>
 
 #include "io/output/temp_name.hpp"
+#include "viz/base/vtk_errors.hpp"
 #include "viz/internal/display_check.hpp"
-#include "viz/internal/vtk_errors.hpp"
 
 namespace imrad {
 namespace {

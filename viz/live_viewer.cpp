@@ -8,13 +8,13 @@
 #include <system_error>
 
 #include "io/input_error.hpp"
-#include "viz/array_choice.hpp"
+#include "viz/base/array_choice.hpp"
+#include "viz/base/live_session.hpp"
 #include "viz/internal/display_check.hpp"
 #include "viz/internal/live_controls.hpp"
 #include "viz/internal/screenshot.hpp"
 #include "viz/internal/view_scene.hpp"
 #include "viz/internal/viewer_window.hpp"
-#include "viz/live_session.hpp"
 
 namespace imrad {
 namespace {

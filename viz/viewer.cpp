@@ -5,13 +5,13 @@
 #include <vector>
 
 #include "io/input_error.hpp"
-#include "viz/array_choice.hpp"
+#include "viz/base/array_choice.hpp"
+#include "viz/base/view_source.hpp"
 #include "viz/internal/display_check.hpp"
 #include "viz/internal/multiblock_file.hpp"
 #include "viz/internal/screenshot.hpp"
 #include "viz/internal/view_scene.hpp"
 #include "viz/internal/viewer_window.hpp"
-#include "viz/view_source.hpp"
 
 namespace imrad {
 namespace {

@@ -6,7 +6,7 @@
 #include <optional>
 #include <string>
 
-#include "viz/camera_preset.hpp"
+#include "viz/base/camera_preset.hpp"
 
 namespace imrad {
 

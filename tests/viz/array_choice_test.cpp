@@ -1,11 +1,11 @@
-#include "viz/array_choice.hpp"
+#include "viz/base/array_choice.hpp"
 
 #include <gtest/gtest.h>
 
 #include <string>
 
 #include "io/input_error.hpp"
-#include "viz/array_units.hpp"
+#include "viz/base/array_units.hpp"
 
 namespace imrad {
 namespace {

@@ -1,4 +1,4 @@
-#include "viz/camera_preset.hpp"
+#include "viz/base/camera_preset.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-#include "viz/color_range.hpp"
+#include "viz/base/color_range.hpp"
 
 #include <gtest/gtest.h>
 

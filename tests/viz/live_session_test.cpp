@@ -13,7 +13,7 @@
 #include "solver/dynamic/change_ops.hpp"
 #include "solver/results/results_builder.hpp"
 #include "tests/viz/render_scene.hpp"
-#include "viz/live_session.hpp"
+#include "viz/base/live_session.hpp"
 
 namespace imrad {
 namespace {

@@ -12,11 +12,11 @@
 #include "solver/results/results_builder.hpp"
 #include "tests/viz/render_scene.hpp"
 #include "tests/viz/viz_test_support.hpp"
-#include "viz/array_choice.hpp"
+#include "viz/base/array_choice.hpp"
+#include "viz/base/live_session.hpp"
 #include "viz/internal/live_controls.hpp"
 #include "viz/internal/screenshot.hpp"
 #include "viz/internal/view_scene.hpp"
-#include "viz/live_session.hpp"
 
 namespace imrad::viz {
 namespace {

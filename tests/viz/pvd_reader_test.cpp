@@ -1,4 +1,4 @@
-#include "viz/pvd_reader.hpp"
+#include "viz/base/pvd_reader.hpp"
 
 #include <gtest/gtest.h>
 

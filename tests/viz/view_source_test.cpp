@@ -1,4 +1,4 @@
-#include "viz/view_source.hpp"
+#include "viz/base/view_source.hpp"
 
 #include <gtest/gtest.h>
 

@@ -15,9 +15,9 @@
 #include <string>
 
 #include "solver/results.hpp"
+#include "viz/base/live_session.hpp"
 #include "viz/internal/multiblock_file.hpp"
 #include "viz/internal/view_scene.hpp"
-#include "viz/live_session.hpp"
 
 namespace imrad::viz {
 

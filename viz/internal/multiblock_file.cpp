@@ -14,7 +14,7 @@
 #include <algorithm>
 
 #include "io/input_error.hpp"
-#include "viz/internal/vtk_errors.hpp"
+#include "viz/base/vtk_errors.hpp"
 
 namespace imrad::viz {
 namespace {

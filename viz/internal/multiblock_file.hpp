@@ -8,9 +8,9 @@
 #include <string>
 #include <vector>
 
-#include "viz/array_choice.hpp"
-#include "viz/camera_preset.hpp"
-#include "viz/color_range.hpp"
+#include "viz/base/array_choice.hpp"
+#include "viz/base/camera_preset.hpp"
+#include "viz/base/color_range.hpp"
 
 namespace imrad::viz {
 

@@ -13,7 +13,7 @@
 #include <string>
 
 #include "io/output/atomic_file.hpp"
-#include "viz/internal/vtk_errors.hpp"
+#include "viz/base/vtk_errors.hpp"
 
 namespace imrad::viz {
 namespace {

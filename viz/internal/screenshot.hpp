@@ -2,7 +2,7 @@
 // Viz-private: renders a ViewScene off screen and writes it as a PNG of the given size.
 #include <filesystem>
 
-#include "viz/camera_preset.hpp"
+#include "viz/base/camera_preset.hpp"
 #include "viz/internal/view_scene.hpp"
 
 namespace imrad::viz {

@@ -13,7 +13,7 @@
 #include <cstdio>
 #include <numbers>
 
-#include "viz/array_units.hpp"
+#include "viz/base/array_units.hpp"
 
 namespace imrad::viz {
 namespace {

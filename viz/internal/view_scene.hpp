@@ -14,9 +14,9 @@
 #include <string>
 #include <vector>
 
-#include "viz/array_choice.hpp"
-#include "viz/camera_preset.hpp"
-#include "viz/color_range.hpp"
+#include "viz/base/array_choice.hpp"
+#include "viz/base/camera_preset.hpp"
+#include "viz/base/color_range.hpp"
 #include "viz/internal/facing_outlines.hpp"
 #include "viz/internal/multiblock_file.hpp"
 

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "viz/array_choice.hpp"
+#include "viz/base/array_choice.hpp"
 #include "viz/internal/view_scene.hpp"
 
 namespace imrad::viz {

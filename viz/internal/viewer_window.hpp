@@ -3,8 +3,8 @@
 #include <string>
 #include <vector>
 
-#include "viz/array_choice.hpp"
-#include "viz/camera_preset.hpp"
+#include "viz/base/array_choice.hpp"
+#include "viz/base/camera_preset.hpp"
 #include "viz/internal/view_scene.hpp"
 
 namespace imrad::viz {

@@ -15,8 +15,8 @@
 #include <vector>
 
 #include "io/output/atomic_file.hpp"
-#include "viz/array_units.hpp"
-#include "viz/internal/vtk_errors.hpp"
+#include "viz/base/array_units.hpp"
+#include "viz/base/vtk_errors.hpp"
 
 namespace imrad {
 namespace {

@@ -7,7 +7,7 @@
 #include <optional>
 #include <string>
 
-#include "viz/color_range.hpp"
+#include "viz/base/color_range.hpp"
 #include "viz/render/luminance_image.hpp"
 
 namespace imrad {

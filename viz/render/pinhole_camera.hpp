@@ -2,7 +2,7 @@
 // The rays of a luminance picture: a pinhole camera with a vertical view angle, the one a VTK
 // camera has, so `imrad render` frames a pose as `imrad view` does. Plain geometry, no VTK.
 #include "solver/geometry/vec.hpp"
-#include "viz/camera_preset.hpp"
+#include "viz/base/camera_preset.hpp"
 
 namespace imrad {
 

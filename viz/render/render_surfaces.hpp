@@ -9,8 +9,8 @@
 #include <vector>
 
 #include "solver/geometry/polygon.hpp"
-#include "viz/array_choice.hpp"
-#include "viz/camera_preset.hpp"
+#include "viz/base/array_choice.hpp"
+#include "viz/base/camera_preset.hpp"
 
 namespace imrad {
 

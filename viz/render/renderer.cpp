@@ -8,12 +8,12 @@
 
 #include "io/input_error.hpp"
 #include "io/vtk/exr_writer.hpp"
-#include "viz/array_units.hpp"
+#include "viz/base/array_units.hpp"
+#include "viz/base/view_source.hpp"
 #include "viz/render/false_colour.hpp"
 #include "viz/render/luminance_image.hpp"
 #include "viz/render/pinhole_camera.hpp"
 #include "viz/render/render_surfaces.hpp"
-#include "viz/view_source.hpp"
 
 namespace imrad {
 namespace {

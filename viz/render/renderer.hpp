@@ -6,8 +6,8 @@
 #include <optional>
 #include <string>
 
-#include "viz/camera_preset.hpp"
-#include "viz/color_range.hpp"
+#include "viz/base/camera_preset.hpp"
+#include "viz/base/color_range.hpp"
 
 namespace imrad {
 

@@ -1,4 +1,4 @@
-#include "viz/internal/vtk_errors.hpp"
+#include "viz/base/vtk_errors.hpp"
 
 #include <vtkLogger.h>
 #include <vtkObjectFactory.h>

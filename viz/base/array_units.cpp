@@ -1,4 +1,4 @@
-#include "viz/array_units.hpp"
+#include "viz/base/array_units.hpp"
 
 namespace imrad {
 

@@ -1,4 +1,4 @@
-#include "viz/pvd_reader.hpp"
+#include "viz/base/pvd_reader.hpp"
 
 #include <vtkNew.h>
 #include <vtkXMLDataElement.h>
@@ -10,7 +10,7 @@
 #include <string>
 
 #include "io/input_error.hpp"
-#include "viz/internal/vtk_errors.hpp"
+#include "viz/base/vtk_errors.hpp"
 
 namespace imrad {
 namespace {

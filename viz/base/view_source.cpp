@@ -1,10 +1,10 @@
-#include "viz/view_source.hpp"
+#include "viz/base/view_source.hpp"
 
 #include <string>
 
 #include "io/input_error.hpp"
 #include "io/output/output_layout.hpp"
-#include "viz/pvd_reader.hpp"
+#include "viz/base/pvd_reader.hpp"
 
 namespace imrad {
 namespace {

@@ -1,4 +1,4 @@
-#include "viz/array_choice.hpp"
+#include "viz/base/array_choice.hpp"
 
 #include <algorithm>
 

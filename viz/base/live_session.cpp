@@ -1,4 +1,4 @@
-#include "viz/live_session.hpp"
+#include "viz/base/live_session.hpp"
 
 #include <fmt/core.h>
 
