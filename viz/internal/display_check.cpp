@@ -9,24 +9,20 @@
 namespace imrad::viz {
 namespace {
 
-// Opens and closes a connection to the X server named by DISPLAY, through libX11 loaded at
-// run time (VTK links it; we do not, so no X headers or link flags are needed here).
+// Opens a connection to the X server named by DISPLAY, through libX11 loaded at run time (VTK
+// links it; we do not, so no X headers or link flags are needed here). The connection is
+// kept for the life of the process: an X server resets when its last client leaves, and
+// VTK's own connection a moment later could land in that reset and fail ("bad X server
+// connection"; seen in 7 of 16 runs of `imrad view SCENE.json` under a fresh xvfb-run).
 bool x_server_answers() {
-  void* x11 = dlopen("libX11.so.6", RTLD_LAZY | RTLD_LOCAL);
-  if (x11 == nullptr) return false;
-  using OpenDisplay = void* (*)(const char*);
-  using CloseDisplay = int (*)(void*);
-  auto open_display = reinterpret_cast<OpenDisplay>(dlsym(x11, "XOpenDisplay"));
-  auto close_display = reinterpret_cast<CloseDisplay>(dlsym(x11, "XCloseDisplay"));
-  bool answers = false;
-  if (open_display != nullptr && close_display != nullptr) {
-    if (void* display = open_display(nullptr); display != nullptr) {
-      answers = true;
-      close_display(display);
-    }
-  }
-  dlclose(x11);
-  return answers;
+  static void* const display = [] {
+    void* x11 = dlopen("libX11.so.6", RTLD_LAZY | RTLD_LOCAL);
+    if (x11 == nullptr) return static_cast<void*>(nullptr);
+    using OpenDisplay = void* (*)(const char*);
+    auto open_display = reinterpret_cast<OpenDisplay>(dlsym(x11, "XOpenDisplay"));
+    return open_display != nullptr ? open_display(nullptr) : nullptr;
+  }();
+  return display != nullptr;
 }
 
 }  // namespace
