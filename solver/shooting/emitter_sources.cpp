@@ -133,6 +133,24 @@ void EmitterIlluminance::only_through(const ObjectShadowCaster& rays) {
   });
 }
 
+namespace {
+
+// M F added to `out`, M the leaf's exitance interpolated at `c` from its vertices (Wachspress
+// weights, linear on the leaf), clamped at zero unless the tree is a signed change.
+void add_interpolated_exitance(const EmitterSurfaceTree& tree, const EmitterTreeNode& leaf,
+                               const Vec3& c, double ff, std::vector<double>& weights,
+                               std::span<double> out) {
+  const std::size_t nb = out.size(), nv = leaf.polygon.size();
+  wachspress_weights(leaf.polygon, tree.normal, c, weights);
+  for (std::size_t b = 0; b < nb; ++b) {
+    double m = 0.0;
+    for (std::size_t v = 0; v < nv; ++v) m += weights[v] * leaf.vertex_exitance_bands[v * nb + b];
+    out[b] += (tree.signed_exitance ? m : std::max(0.0, m)) * ff;
+  }
+}
+
+}  // namespace
+
 void EmitterIlluminance::gather_surface(const EmitterSurfaceTree& tree, const Vec3& point,
                                         std::span<double> out) {
   const auto nb = static_cast<std::size_t>(bands_);
@@ -246,7 +264,6 @@ void EmitterIlluminance::add_unoccluded_leaf(const EmitterSurfaceTree& tree,
                                              std::span<double> out) {
   // The exitance is linear over the leaf: split until each piece is uniform enough, each at
   // the exitance interpolated at its centroid.
-  const auto nb = static_cast<std::size_t>(bands_);
   const std::size_t nv = leaf.polygon.size();
   std::vector<double> weights(nv);
   const double leaf_spread = leaf.max_exitance_lm_m2 - leaf.min_exitance_lm_m2;
@@ -267,12 +284,7 @@ void EmitterIlluminance::add_unoccluded_leaf(const EmitterSurfaceTree& tree,
     }
     const double ff = point_polygon_form_factor(point, normal_, polygon);
     if (ff <= 0.0) continue;
-    wachspress_weights(leaf.polygon, tree.normal, c, weights);
-    for (std::size_t b = 0; b < nb; ++b) {
-      double m = 0.0;
-      for (std::size_t v = 0; v < nv; ++v) m += weights[v] * leaf.vertex_exitance_bands[v * nb + b];
-      out[b] += (tree.signed_exitance ? m : std::max(0.0, m)) * ff;
-    }
+    add_interpolated_exitance(tree, leaf, c, ff, weights, out);
   }
 }
 
@@ -282,7 +294,6 @@ void EmitterIlluminance::gather_near_leaf(const EmitterSurfaceTree& tree,
   // A reflecting leaf close to the point: its exitance varies linearly over it, and the
   // nearest part weighs most, so it is split (and thrown away) until its pieces are far,
   // each at the exitance interpolated at its centroid with one shadow ray.
-  const auto nb = static_cast<std::size_t>(bands_);
   const std::size_t nv = leaf.polygon.size();
   std::vector<double> weights(nv);
   struct Piece {
@@ -324,12 +335,7 @@ void EmitterIlluminance::gather_near_leaf(const EmitterSurfaceTree& tree,
     } else if (through_rays_ != nullptr) {
       continue;  // touching the point: nothing can come between, with or without the object
     }
-    wachspress_weights(leaf.polygon, tree.normal, c, weights);
-    for (std::size_t b = 0; b < nb; ++b) {
-      double m = 0.0;
-      for (std::size_t v = 0; v < nv; ++v) m += weights[v] * leaf.vertex_exitance_bands[v * nb + b];
-      out[b] += (tree.signed_exitance ? m : std::max(0.0, m)) * ff;
-    }
+    add_interpolated_exitance(tree, leaf, c, ff, weights, out);
   }
 }
 
