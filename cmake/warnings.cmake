@@ -12,6 +12,11 @@ if(IMRAD_SANITIZE)
                                                -fno-sanitize-recover=undefined)
   target_link_options(imrad_flags INTERFACE -fsanitize=address,undefined)
 endif()
+# libFuzzer's coverage instrumentation on every imrad target; the fuzz targets (tests/fuzz)
+# link its driver with -fsanitize=fuzzer.
+if(IMRAD_FUZZ)
+  target_compile_options(imrad_flags INTERFACE -fsanitize=fuzzer-no-link)
+endif()
 
 # Precompiled headers: Eigen and the standard headers most files include cost 4-7 s of parsing
 # per file (measured with g++ 12), about half of a clean build. Off: each file parses its own.

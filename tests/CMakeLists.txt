@@ -48,7 +48,9 @@ if(IMRAD_WITH_VTK)
   if(TARGET imrad_io_vtk_tests)
     vtk_module_autoinit(TARGETS imrad_io_vtk_tests MODULES ${VTK_LIBRARIES})
   endif()
+endif()
 
+if(IMRAD_WITH_VTK AND IMRAD_WITH_APPS)
   # The viewer: PVD parsing, camera and colour choices, and off-screen screenshots through the
   # imrad command (those skip without an X display; scripts/test runs them under xvfb-run).
   file(GLOB_RECURSE VIZ_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/viz/*.cpp)
@@ -121,6 +123,10 @@ if(IMRAD_WITH_VTK)
     target_compile_definitions(imrad_app_tests PRIVATE IMRAD_EXE="$<TARGET_FILE:imrad>")
     add_dependencies(imrad_app_tests imrad)
   endif()
+endif()
+
+if(IMRAD_FUZZ)
+  add_subdirectory(fuzz)
 endif()
 
 # The include graph between folders (scripts/check_layers.py): no cycle inside solver/, io/, viz/.

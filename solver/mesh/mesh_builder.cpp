@@ -149,7 +149,7 @@ class Builder {
   void copy_kept(const Pending& p, std::vector<Pending>& stack) {
     const InteractionMesh::Node& o = old_->node(static_cast<std::size_t>(p.old_node));
     mesh_.set_samples(p.node, o.samples);
-    mesh_.set_flux_correction(p.node, o.flux_correction);
+    mesh_.set_flux_correction(p.node, static_cast<double>(o.flux_correction));
     if (o.first_child < 0) return;
     const int depth = mesh_.node(static_cast<std::size_t>(p.node)).depth + 1;
     const int root = mesh_.node(static_cast<std::size_t>(p.node)).root;

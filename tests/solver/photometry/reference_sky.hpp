@@ -64,7 +64,7 @@ struct ReferenceSky {
     const Vec3 sun = direction(sun_altitude_deg * kPi / 180.0, sun_azimuth_deg * kPi / 180.0);
     const double chi = std::acos(std::clamp(dir.dot(sun), -1.0, 1.0));
     const double zs = kPi / 2 - sun_altitude_deg * kPi / 180.0;
-    const auto f = [&](double x) {
+    const auto f = [c = c, d = d, e = e](double x) {  // clang 14 cannot capture bindings
       return 1.0 + c * (std::exp(d * x) - std::exp(d * kPi / 2)) + e * std::cos(x) * std::cos(x);
     };
     const double phi = sin_alt > 0.0 ? 1.0 + a * std::exp(b / sin_alt) : 1.0;
