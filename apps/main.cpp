@@ -14,6 +14,7 @@
 #include "apps/commands.hpp"
 #include "apps/view_command.hpp"
 #include "io/input_error.hpp"
+#include "io/output/interrupt_cleanup.hpp"
 #include "solver/scene/solver_settings_table.hpp"
 
 namespace {
@@ -105,6 +106,7 @@ std::optional<int> check_command_name(const CLI::App& app, int argc, char** argv
 }  // namespace
 
 int main(int argc, char** argv) {
+  imrad::clean_up_temporaries_on_interrupt();  // before any thread starts
   CLI::App app{"imrad: radiosity with interaction meshes (lux, per layer)"};
   app.require_subcommand(1);
   app.set_version_flag("--version", "imrad " IMRAD_VERSION);

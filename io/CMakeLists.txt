@@ -10,7 +10,9 @@ endforeach()
 add_library(imrad_io STATIC ${IMRAD_IO_SOURCES})
 imrad_target(imrad_io)
 imrad_stage_headers(imrad_io PUBLIC io/scene io/photometry io/state io/output io/input_error.hpp)
-target_link_libraries(imrad_io PUBLIC imrad_solver PRIVATE nlohmann_json::nlohmann_json fmt::fmt)
+find_package(Threads REQUIRED)
+target_link_libraries(imrad_io PUBLIC imrad_solver
+                      PRIVATE nlohmann_json::nlohmann_json fmt::fmt Threads::Threads)
 
 if(IMRAD_WITH_VTK)
   file(GLOB_RECURSE IMRAD_IO_VTK_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/vtk/*.cpp)

@@ -20,6 +20,7 @@
 #include <array>
 #include <stdexcept>
 
+#include "io/output/interrupt_cleanup.hpp"
 #include "io/output/temp_name.hpp"
 #include "viz/base/vtk_errors.hpp"
 #include "viz/internal/display_check.hpp"
@@ -94,6 +95,7 @@ void write_log_log_plot(const PlotSpec& spec, const std::filesystem::path& png_p
   grab->Update();
   create_parent_directories(png_path);
   const std::filesystem::path temp = temporary_sibling(png_path, "png");
+  const TemporaryInFlight in_flight(temp);
   vtkNew<vtkPNGWriter> writer;
   writer->SetFileName(temp.string().c_str());
   writer->SetInputConnection(grab->GetOutputPort());

@@ -10,6 +10,7 @@
 #include <stdexcept>
 
 #include "io/input_error.hpp"
+#include "io/output/write_failure.hpp"
 
 namespace imrad::state_io {
 namespace {
@@ -153,7 +154,7 @@ void StateWriter::flush() {
   sum_.update(buffer_.data(), used_);
   if (out_) {
     out_->write(reinterpret_cast<const char*>(buffer_.data()), static_cast<std::streamsize>(used_));
-    if (!*out_) throw std::runtime_error("cannot write the state file");
+    if (!*out_) throw write_failure("the state file");
   }
   bytes_ += used_;
   used_ = 0;

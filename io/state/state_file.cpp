@@ -4,11 +4,13 @@
 
 #include <algorithm>
 #include <array>
+#include <cerrno>
 #include <cstring>
 #include <fstream>
 
 #include "io/input_error.hpp"
 #include "io/output/atomic_file.hpp"
+#include "io/output/write_failure.hpp"
 #include "io/scene/scene_loader.hpp"
 #include "io/state/scene_fingerprint.hpp"
 #include "io/state/state_parts.hpp"
@@ -345,8 +347,9 @@ void save_state(const std::filesystem::path& path, const ImState& state,
   if (state.prepared().scene().source_path.empty())
     throw std::invalid_argument("save_state: the scene was not loaded from a file");
   write_atomically(path, [&](const std::filesystem::path& temp) {
+    errno = 0;
     std::ofstream out(temp, std::ios::binary | std::ios::trunc);
-    if (!out) throw std::runtime_error("cannot open '" + temp.string() + "' for writing");
+    if (!out) throw write_failure(temp);
     std::array<char, kHeaderBytes> header{};
     out.write(header.data(), header.size());
     StateWriter w(&out);
@@ -360,7 +363,7 @@ void save_state(const std::filesystem::path& path, const ImState& state,
     out.seekp(0);
     out.write(header.data(), header.size());
     out.close();
-    if (!out) throw std::runtime_error("cannot write '" + temp.string() + "'");
+    if (!out) throw write_failure(temp);
   });
 }
 

@@ -6,12 +6,14 @@
 #include <ImfInputFile.h>
 #include <ImfOutputFile.h>
 
+#include <cerrno>
 #include <cstddef>
 #include <exception>
 #include <set>
 #include <stdexcept>
 
 #include "io/output/atomic_file.hpp"
+#include "io/output/write_failure.hpp"
 
 namespace imrad {
 namespace {
@@ -51,12 +53,13 @@ void write_exr(const std::filesystem::path& path, int width, int height,
                                   sizeof(float) * static_cast<std::size_t>(width)));
   }
   write_atomically(path, [&](const std::filesystem::path& temp) {
+    errno = 0;
     try {
       Imf::OutputFile file(temp.c_str(), header);
       file.setFrameBuffer(frame);
       file.writePixels(height);
-    } catch (const std::exception& e) {
-      throw std::runtime_error("cannot write '" + path.string() + "': " + e.what());
+    } catch (const std::exception&) {
+      throw write_failure(temp);  // OpenEXR's message names the temporary; errno says why
     }
   });
 }

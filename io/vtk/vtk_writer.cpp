@@ -3,6 +3,7 @@
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
 #include <vtkDoubleArray.h>
+#include <vtkErrorCode.h>
 #include <vtkFieldData.h>
 #include <vtkIdTypeArray.h>
 #include <vtkIntArray.h>
@@ -15,6 +16,7 @@
 #include <vtkXMLUnstructuredGridWriter.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -24,7 +26,9 @@
 #include <system_error>
 #include <vector>
 
+#include "io/output/interrupt_cleanup.hpp"
 #include "io/output/temp_name.hpp"
+#include "io/output/write_failure.hpp"
 #include "io/output/xml_text.hpp"
 
 // The .vtm index is written here rather than by vtkXMLMultiBlockDataWriter because that writer
@@ -166,7 +170,18 @@ void write_piece(vtkUnstructuredGrid* grid, const std::filesystem::path& path) {
   writer->EncodeAppendedDataOff();  // raw appended bytes: smaller and faster than base64
   writer->SetCompressorTypeToZLib();
   writer->SetHeaderTypeToUInt64();  // pieces over 4 GiB stay readable
-  if (writer->Write() != 1) throw std::runtime_error("cannot write '" + path.string() + "'");
+  // VTK reports a failed write (a full disk among others) by its error code, and prints it;
+  // the caller's one line says it instead.
+  const bool display = vtkObject::GetGlobalWarningDisplay() != 0;
+  vtkObject::GlobalWarningDisplayOff();
+  errno = 0;
+  const int written = writer->Write();
+  const unsigned long error = writer->GetErrorCode();
+  vtkObject::SetGlobalWarningDisplay(display ? 1 : 0);
+  if (written != 1 || error != vtkErrorCode::NoError)
+    throw write_failure(path, error == vtkErrorCode::OutOfDiskSpaceError
+                                  ? std::make_error_code(std::errc::no_space_on_device)
+                                  : last_write_error());
 }
 
 // VTK XML ASCII string arrays: each string as its byte values, terminated by 0.
@@ -220,10 +235,11 @@ std::string vtm_text(const MultiBlockResult& result, const std::string& pieces_d
 }
 
 void write_text_file(const std::filesystem::path& path, const std::string& text) {
+  errno = 0;
   std::ofstream out(path, std::ios::binary | std::ios::trunc);
   out.write(text.data(), static_cast<std::streamsize>(text.size()));
   out.close();
-  if (!out) throw std::runtime_error("cannot write '" + path.string() + "'");
+  if (!out) throw write_failure(path);
 }
 
 // Moves the freshly written pieces folder and .vtm from `staging` into place. The old pieces
@@ -263,6 +279,7 @@ void write_vtm(const MultiBlockResult& result, const std::filesystem::path& vtm_
   const std::string pieces_dir = vtm_path.stem().string();
   const std::filesystem::path pieces_path = vtm_path.parent_path() / pieces_dir;
   const std::filesystem::path staging = temporary_sibling(vtm_path, "tmp");
+  const TemporaryInFlight in_flight(staging);
   try {
     std::filesystem::create_directories(staging / pieces_dir);
     std::vector<std::string> piece_names;
@@ -273,6 +290,10 @@ void write_vtm(const MultiBlockResult& result, const std::filesystem::path& vtm_
     }
     write_text_file(staging / vtm_path.filename(), vtm_text(result, pieces_dir, piece_names));
     publish(staging, vtm_path, pieces_path);
+  } catch (const std::filesystem::filesystem_error& e) {
+    std::error_code ignored;
+    std::filesystem::remove_all(staging, ignored);
+    throw write_failure(vtm_path, e.code());  // the file the user asked for, not its staging
   } catch (...) {
     std::error_code ignored;
     std::filesystem::remove_all(staging, ignored);

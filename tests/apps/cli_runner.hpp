@@ -33,15 +33,22 @@ inline std::string read_file(const std::filesystem::path& path) {
   return ss.str();
 }
 
-inline CommandResult run_imrad(const std::string& args, const std::filesystem::path& dir) {
+// Runs a shell command line (which starts imrad itself) in `dir`'s terms: stderr and stdout
+// to dir/stderr.txt and dir/stdout.txt.
+inline CommandResult run_imrad_command(const std::string& command_line,
+                                       const std::filesystem::path& dir) {
   const auto err_path = dir / "stderr.txt";
-  const std::string command = std::string("'") + IMRAD_EXE + "' " + args + " 2> '" +
-                              err_path.string() + "' > '" + (dir / "stdout.txt").string() + "'";
+  const std::string command =
+      command_line + " 2> '" + err_path.string() + "' > '" + (dir / "stdout.txt").string() + "'";
   const int raw = std::system(command.c_str());
   CommandResult r;
   r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
   r.err = read_file(err_path);
   return r;
+}
+
+inline CommandResult run_imrad(const std::string& args, const std::filesystem::path& dir) {
+  return run_imrad_command(std::string("'") + IMRAD_EXE + "' " + args, dir);
 }
 
 // Parses a CSV with a header row into column name → values.
