@@ -73,6 +73,33 @@ double back_facing_share(const PreparedScene& scene, const Vec3& p) {
 
 }  // namespace
 
+namespace {
+
+// A face drawn over another in one plane, each pair once; a CAD export that doubles every
+// face gets the first few and a count.
+void add_covered_face_warnings(const PreparedScene& scene, std::vector<std::string>& out) {
+  constexpr std::size_t kListed = 10;
+  const Scene& s = scene.scene();
+  const auto name = [&](int id) {
+    const InputSurface& f = s.surfaces.at(static_cast<std::size_t>(id));
+    return f.origin + " (layer " + s.layers.at(static_cast<std::size_t>(f.layer)).name + ")";
+  };
+  const std::vector<CoveredFace>& pairs = scene.covered_faces();
+  for (std::size_t i = 0; i < std::min(pairs.size(), kListed); ++i) {
+    std::ostringstream w;
+    w.precision(3);
+    w << "faces " << name(pairs[i].covering) << " and " << name(pairs[i].covered)
+      << " overlap in one plane over " << pairs[i].overlap_m2
+      << " m²: the first covers the second there, which neither receives nor reflects light";
+    out.push_back(w.str());
+  }
+  if (pairs.size() > kListed)
+    out.push_back("and " + std::to_string(pairs.size() - kListed) +
+                  " more pairs of faces overlapping in one plane (doubled faces?)");
+}
+
+}  // namespace
+
 std::vector<std::string> scene_warnings(const PreparedScene& scene) {
   std::vector<std::string> out;
   const Scene& s = scene.scene();
@@ -115,6 +142,7 @@ std::vector<std::string> scene_warnings(const PreparedScene& scene) {
       out.push_back("portal " + s.surfaces.at(static_cast<std::size_t>(surface)).origin +
                     ": no ray from it meets a surface on either side, so the light it lets in "
                     "reaches nothing");
+  add_covered_face_warnings(scene, out);
   return out;
 }
 

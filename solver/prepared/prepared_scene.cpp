@@ -137,6 +137,7 @@ PreparedScene::PreparedScene(const Scene& scene, const SolverSettings& settings)
   }
   rays_ = make_embree_ray_caster(blockers);
   occluders_ = std::make_unique<OccluderCulling>(blockers, visibility_.ray_epsilon_m);
+  update_covered_faces();
   turn_portals_into_rooms();
 
   for (const Luminaire& l : scene.luminaires) {
@@ -250,6 +251,21 @@ void PreparedScene::rebuild_ray_caster() {
       for (const Polygon& p : r.pieces) blockers.push_back(p);
   rays_ = make_embree_ray_caster(blockers);
   occluders_ = std::make_unique<OccluderCulling>(blockers, visibility_.ray_epsilon_m);
+  update_covered_faces();
+}
+
+void PreparedScene::update_covered_faces() {
+  std::vector<PlanarFace> faces;
+  for (ReceiverSurface& r : receivers_) {
+    r.covered_by.clear();
+    if (r.active()) faces.push_back({r.surface_id, r.normal, r.pieces, r.area_m2});
+  }
+  covered_faces_ = find_covered_faces(faces, coplanar_tolerance_m());
+  for (const CoveredFace& c : covered_faces_) {
+    const ReceiverSurface& covering = receivers_[static_cast<std::size_t>(c.covering)];
+    std::vector<Polygon>& hidden = receivers_[static_cast<std::size_t>(c.covered)].covered_by;
+    hidden.insert(hidden.end(), covering.pieces.begin(), covering.pieces.end());
+  }
 }
 
 std::vector<int> PreparedScene::add_surfaces(const std::vector<InputSurface>& surfaces,

@@ -8,6 +8,7 @@
 #include <span>
 #include <vector>
 
+#include "solver/geometry/coplanar_overlap.hpp"
 #include "solver/geometry/occluder_culling.hpp"
 #include "solver/kernels/portal_opening.hpp"
 #include "solver/kernels/sky_kernel.hpp"
@@ -30,6 +31,9 @@ struct ReceiverSurface {
   bool removed = false;                // taken out of the scene by a dynamic change
   std::vector<double> reflectance;     // per computed band
   std::vector<double> exitance_lm_m2;  // emitted, per computed band (grey: the same in each)
+  // Pieces of the faces drawn over this one in its plane (geometry/coplanar_overlap): there it
+  // is hidden, and neither receives nor reflects light.
+  std::vector<Polygon> covered_by;
   bool reflects() const;
   bool emits() const { return !exitance_lm_m2.empty() && exitance_lm_m2.front() > 0.0; }
   bool active() const { return !portal && !removed; }  // receives, reflects, blocks
@@ -88,8 +92,13 @@ class PreparedScene {
   // Layers and materials those additions appended to the scene (at the end of its tables).
   int added_layer_count() const { return added_layers_; }
   int added_material_count() const { return added_materials_; }
+  // Faces drawn over each other in one plane, found whenever the geometry is (re)built.
+  const std::vector<CoveredFace>& covered_faces() const { return covered_faces_; }
+  // Planes this close count as one (what the rays' offset cannot tell apart).
+  double coplanar_tolerance_m() const { return 2.0 * visibility_.ray_epsilon_m; }
   // Portal surfaces drawn facing the sky and turned to face their room (portal_orientation).
   int turned_portal_count() const { return turned_portals_; }
+  // The BVH, the occluder culling and the covered faces, from the active surfaces.
   void rebuild_ray_caster();
   void turn_portals_into_rooms();
 
@@ -115,6 +124,8 @@ class PreparedScene {
   int convex_pieces_ = 0;
   int added_surfaces_ = 0, added_layers_ = 0, added_materials_ = 0;
   int turned_portals_ = 0;
+  std::vector<CoveredFace> covered_faces_;
+  void update_covered_faces();
 };
 
 // Photometric value Σ w_b x_b of per-band values.

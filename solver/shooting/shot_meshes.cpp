@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "solver/shooting/covered_points.hpp"
 #include "solver/shooting/escape_estimate.hpp"
 #include "solver/shooting/residues.hpp"
 
@@ -37,16 +38,21 @@ std::vector<ReceiverOutcome> build_meshes(ImState& state, const EmitterSet& sour
     if (source.nothing_reaches()) return;
     RefinementSettings refinement = shared_refinement;
     if (!absolute_floor_lux.empty()) refinement.absolute_floor_lux = absolute_floor_lux[i];
+    // Where a face drawn over this one hides it, it receives nothing.
+    CoveredPointsIlluminance covered(source, r.covered_by, r.normal,
+                                     2.0 * state.prepared().coplanar_tolerance_m());
+    PointIlluminance& lit = r.covered_by.empty() ? static_cast<PointIlluminance&>(source)
+                                                 : static_cast<PointIlluminance&>(covered);
     const InteractionMesh* old = rebuild ? state.mesh(rebuild->layer, r.surface_id) : nullptr;
     if (old != nullptr && rebuild->unchanged) {
       const std::function<bool(const Polygon&)> unchanged = [&](const Polygon& p) {
         return rebuild->unchanged(i, p);
       };
       out.mesh = std::make_unique<InteractionMesh>(rebuild_interaction_mesh(
-          *old, r.pieces, r.normal, source, refinement, out.build, unchanged));
+          *old, r.pieces, r.normal, lit, refinement, out.build, unchanged));
     } else {
       out.mesh = std::make_unique<InteractionMesh>(
-          build_interaction_mesh(r.pieces, r.normal, source, refinement, out.build));
+          build_interaction_mesh(r.pieces, r.normal, lit, refinement, out.build));
     }
     out.rays = source.shadow_rays();
   });

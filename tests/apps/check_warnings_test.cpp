@@ -36,10 +36,15 @@ std::string lamp(const std::string& position, const std::string& more = "") {
   return s.str();
 }
 
-testing::CommandResult check(const std::string& scene, const std::string& name) {
+struct CheckResult : testing::CommandResult {
+  std::filesystem::path dir;
+};
+
+CheckResult check(const std::string& scene, const std::string& name) {
   const auto dir = scratch_dir("warn_" + name);
   write_file(dir / "scene.json", scene);
-  return run_imrad("check '" + (dir / "scene.json").string() + "'", dir);
+  CheckResult r{run_imrad("check '" + (dir / "scene.json").string() + "'", dir), dir};
+  return r;
 }
 
 int lines(const std::string& text) {
@@ -98,6 +103,39 @@ TEST(CheckWarnings, APortalThatLetsLightIntoNothing) {
   EXPECT_EQ(r.status, 0);
   EXPECT_NE(r.err.find("/geometry/1"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("reaches nothing"), std::string::npos) << r.err;
+}
+
+// A rug drawn on the floor and a doubled floor tile: each pair once, the covering face first.
+TEST(CheckWarnings, FacesOverlappingInOnePlaneEachPairOnce) {
+  const std::string rug =
+      R"(, {"polygon": [[1,0.5,0],[2,0.5,0],[2,1.5,0],[1,1.5,0]], "layer": "rug", )"
+      R"("material": "paint"})";
+  const std::string tile =
+      R"(, {"polygon": [[2.5,0,2.5],[2.5,0.5,2.5],[3,0.5,2.5],[3,0,2.5]], "layer": "tiles", )"
+      R"("material": "paint"})";
+  const auto r = check(room(rug + tile + tile, lamp("[1.5, 1, 2]")), "coplanar");
+  EXPECT_EQ(r.status, 0);
+  // Origins name the scene file by its path.
+  EXPECT_NE(r.err.find("imrad: warning: faces " + (r.dir / "scene.json").string() +
+                       ":/geometry/1 (layer rug) and "),
+            std::string::npos)
+      << r.err;
+  EXPECT_NE(r.err.find("/scene.json:/geometry/0 (-z) (layer room) overlap in one plane over 1 m²: "
+                       "the first covers the second there, which neither receives nor reflects "
+                       "light\n"),
+            std::string::npos)
+      << r.err;
+  // The tile doubled: the later covers the earlier, and both cover the ceiling.
+  EXPECT_NE(
+      r.err.find("/scene.json:/geometry/3 (layer tiles) and " + (r.dir / "scene.json").string() +
+                 ":/geometry/2 (layer tiles) overlap in one plane over 0.25 m²"),
+      std::string::npos)
+      << r.err;
+  EXPECT_NE(r.err.find("/scene.json:/geometry/2 (layer tiles) and " +
+                       (r.dir / "scene.json").string() + ":/geometry/0 (+z) (layer room) overlap"),
+            std::string::npos)
+      << r.err;
+  EXPECT_EQ(lines(r.err), 4) << r.err;
 }
 
 TEST(CheckWarnings, SolvePrintsThemToo) {
