@@ -35,7 +35,6 @@ double convex_overlap_area(const Polygon& a, const Polygon& b, const Vec3& norma
 
 // Whether `point` lies inside convex `piece` (counter-clockwise about `normal`), within
 // `tolerance_m` of its plane.
-bool inside_convex(const Polygon& piece, const Vec3& normal, const Vec3& point,
-                   double tolerance_m);
+bool inside_convex(const Polygon& piece, const Vec3& normal, const Vec3& point, double tolerance_m);
 
 }  // namespace imrad

@@ -12,7 +12,10 @@ class CoveredPointsIlluminance final : public PointIlluminance {
  public:
   CoveredPointsIlluminance(PointIlluminance& inner, const std::vector<Polygon>& covering_pieces,
                            const Vec3& normal, double plane_tolerance_m)
-      : inner_(inner), covering_(covering_pieces), normal_(normal), tolerance_m_(plane_tolerance_m) {}
+      : inner_(inner),
+        covering_(covering_pieces),
+        normal_(normal),
+        tolerance_m_(plane_tolerance_m) {}
 
   int band_count() const override { return inner_.band_count(); }
   void evaluate(std::span<const Vec3> points, std::span<double> out) override;

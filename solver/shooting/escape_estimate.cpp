@@ -1,5 +1,6 @@
 #include "solver/shooting/escape_estimate.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <vector>
@@ -36,6 +37,39 @@ EscapeEstimate estimate_escape(const EmitterSurfaceTree& tree, const RayCaster& 
     out.escaped_lm +=
         leaf.exitance_lm_m2 * leaf.area_m2 * escaped / static_cast<double>(batch.size());
   }
+  return out;
+}
+
+EscapeEstimate estimate_escape(const PointLuminaire& luminaire, const RayCaster& rays,
+                               double ray_epsilon_m, double ray_far_m, int rays_per_axis) {
+  EscapeEstimate out;
+  const double flux_lm = luminaire.distribution.total_flux_lm();
+  if (flux_lm <= 0.0) return out;
+  const int k = std::max(1, rays_per_axis);
+  std::vector<ShadowRay> batch;
+  std::vector<double> weight;
+  for (int a = 0; a < k; ++a) {
+    // Equal solid angle per cell: cos γ uniform in [-1, 1], C uniform.
+    const double gamma_deg = std::acos(1.0 - 2.0 * (a + 0.5) / k) * 180.0 / std::numbers::pi;
+    if (gamma_deg > luminaire.max_lit_gamma_deg) continue;
+    for (int c = 0; c < k; ++c) {
+      const double c_deg = 360.0 * (c + 0.5) / k;
+      const double candela = luminaire.distribution.candela(c_deg, gamma_deg);
+      if (candela <= 0.0) continue;
+      batch.push_back(ShadowRay{luminaire.position, luminaire.frame.direction_of(c_deg, gamma_deg),
+                                ray_epsilon_m, ray_far_m});
+      weight.push_back(candela);
+    }
+  }
+  std::vector<std::uint8_t> blocked(batch.size(), 0);
+  rays.occluded(batch, blocked);
+  out.rays = batch.size();
+  double all = 0.0, escaped = 0.0;
+  for (std::size_t i = 0; i < batch.size(); ++i) {
+    all += weight[i];
+    if (!blocked[i]) escaped += weight[i];
+  }
+  if (all > 0.0) out.escaped_lm = flux_lm * escaped / all;
   return out;
 }
 

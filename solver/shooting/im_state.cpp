@@ -82,6 +82,7 @@ void ImState::remove_layer(int l) {
   }
   LayerRecord& layer = this->layer(l);
   layer.sent_flux_lm = 0.0;
+  layer.escaped_lm = 0.0;
   layer.raw_received_lm = 0.0;
   layer.received_lm = 0.0;
   layer.abs_raw_received_lm = 0.0;

@@ -24,6 +24,9 @@ struct LayerRecord {
   int shots = 0;
   double last_threshold = 0.0;  // refinement threshold of its latest shot
   double sent_flux_lm = 0.0;    // flux it sent in its latest shot
+  // What of that left the scene, measured by rays (escape_estimate.hpp; 0 for natural light,
+  // whose sent flux is what the surfaces received), with the delta shots since.
+  double escaped_lm = 0.0;
   // What IM(l,·) received before and after EnergyConservation rescaled it (photometric lm,
   // signed), over its latest whole shot and the delta shots since, and Σ |before|: the ratio
   // is the scale of the meshes, applied to the patches a partial re-shoot recomputes.
@@ -39,8 +42,10 @@ struct LayerRecord {
     const double scale = received_lm / raw_received_lm;
     return std::abs(scale - 1.0) <= 2.0 * max_rescale ? scale : 0.0;
   }
-  // A change that scales IM(l,·) by `factor` (photometric) scales what it received.
+  // A change that scales IM(l,·) by `factor` (photometric) scales what it received and what
+  // escaped of it.
   void scale_received(double factor) {
+    escaped_lm *= factor;
     raw_received_lm *= factor;
     received_lm *= factor;
     abs_raw_received_lm *= std::abs(factor);

@@ -61,11 +61,13 @@ void balance_and_refresh(ImState& state, int l, const EmitterSet& last_shot,
   LayerRecord& layer = state.layer(l);
   const auto& receivers = state.prepared().receivers();
   double factor = 1.0;
+  layer.escaped_lm = escaped_flux_lm(state, last_shot, conservation.rays_per_leaf);
   if (conservation.enabled && !direct_light(last_shot)) {
     double sent_lm = 0.0;
     for (const auto& t : last_shot.surfaces) sent_lm += t->flux_lm;
     if (sent_lm > 0.0)
-      factor = balance_factor(state, last_shot, sent_lm, received_flux_lm(state, l), conservation);
+      factor = balance_factor(state, last_shot, sent_lm, received_flux_lm(state, l),
+                              layer.escaped_lm, conservation);
   }
   if (factor != 1.0) {
     for (const ReceiverSurface& r : receivers)

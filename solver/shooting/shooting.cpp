@@ -75,9 +75,10 @@ double shoot_layer(ImState& state, int l, double threshold,
   const auto& receivers = state.prepared().receivers();
   std::vector<ReceiverOutcome> outcomes = build_meshes(state, sources, threshold);
   const double raw_lm = outcomes_flux_lm(state, outcomes);
+  const double escaped_lm = escaped_flux_lm(state, sources, conservation.rays_per_leaf);
   double factor = 1.0;
   if (conservation.enabled && !direct_light(sources) && sent_lm > 0.0)
-    factor = conserve_energy(state, sources, sent_lm, raw_lm, conservation, outcomes);
+    factor = conserve_energy(state, sources, sent_lm, raw_lm, escaped_lm, conservation, outcomes);
   layer.raw_received_lm = raw_lm;
   layer.received_lm = factor * raw_lm;
   layer.abs_raw_received_lm = std::abs(raw_lm);
@@ -93,6 +94,7 @@ double shoot_layer(ImState& state, int l, double threshold,
   layer.shots += 1;
   layer.last_threshold = threshold;
   layer.sent_flux_lm = sent_lm;
+  layer.escaped_lm = escaped_lm;
   return seconds_since(start);
 }
 
@@ -134,11 +136,14 @@ double shoot_layer_delta(ImState& state, int l, double threshold,
     for (const auto& t : part.surfaces) part_lm += t->flux_lm;
     std::vector<ReceiverOutcome> outcomes = build_meshes(state, part, threshold, floors);
     const double raw_lm = outcomes_flux_lm(state, outcomes);
+    const double escaped_lm = escaped_flux_lm(state, part, conservation.rays_per_leaf);
+    layer.escaped_lm += escaped_lm;
     double factor = 1.0;
     if (conservation.enabled && part_lm != 0.0) {
       EnergyConservation delta_conservation = conservation;
       delta_conservation.max_correction = conservation.max_delta_correction;
-      factor = conserve_energy(state, part, part_lm, raw_lm, delta_conservation, outcomes);
+      factor =
+          conserve_energy(state, part, part_lm, raw_lm, escaped_lm, delta_conservation, outcomes);
     }
     layer.raw_received_lm += raw_lm;
     layer.received_lm += factor * raw_lm;
@@ -366,12 +371,18 @@ void update_energy_stats(ImState& state) {
       emitted += state.sources(static_cast<int>(l)).source_flux_lm;
   stats.energy_lm["emitted"] = emitted;
   stats.energy_lm["absorbed"] = absorbed;
-  // What the layers sent at their latest shots minus what the surfaces received from them:
-  // light that left the scene (zero in a closed scene up to the kernels' error).
-  stats.energy_lm["escaped"] = sent - received;
+  // Measured by rays at each layer's latest shot: zero in a closed scene. The balance's error
+  // is then what the meshes received beyond what was sent minus what escaped: the kernels'
+  // integration error (the meshes hold exact point values, not exact fluxes).
+  double escaped = 0.0;
+  for (std::size_t l = 0; l < state.layer_count(); ++l)
+    escaped += state.layer(static_cast<int>(l)).escaped_lm;
+  stats.energy_lm["escaped"] = escaped;
+  stats.energy_lm["received"] = received;
+  stats.energy_lm["sent"] = sent;
   stats.energy_lm["unshot"] = unshot;
   stats.energy_lm["residue"] = state.total_residue();
-  stats.energy_lm["balance_error"] = emitted - absorbed - (sent - received) - unshot;
+  stats.energy_lm["balance_error"] = emitted - absorbed - escaped - unshot;
   for (std::size_t l = 0; l < state.layer_count(); ++l)
     if (!state.sources(static_cast<int>(l)).surfaces.empty())
       stats.energy_lm["absorbed_" + state.prepared().scene().layers[l].name] = absorbed_by_layer[l];

@@ -10,6 +10,12 @@
 #include "solver/shooting/residues.hpp"
 
 namespace imrad {
+namespace {
+
+// 128² directions per luminaire: the escaped share of a room with windows to within ~0.5%.
+constexpr int kLuminaireEscapeRaysPerAxis = 128;
+
+}  // namespace
 
 std::vector<ReceiverOutcome> build_meshes(ImState& state, const EmitterSet& sources,
                                           double threshold,
@@ -96,22 +102,31 @@ double outcomes_flux_lm(const ImState& state, const std::vector<ReceiverOutcome>
   return received;
 }
 
-double balance_factor(ImState& state, const EmitterSet& sources, double sent_lm, double received_lm,
-                      const EnergyConservation& conservation) {
-  Stats& stats = state.stats();
-  std::vector<EscapeEstimate> escapes(sources.surfaces.size());
-  tbb::parallel_for(std::size_t{0}, sources.surfaces.size(), [&](std::size_t k) {
-    escapes[k] = estimate_escape(
-        *sources.surfaces[k], state.prepared().rays(), state.prepared().visibility().ray_epsilon_m,
-        100.0 * state.prepared().scene_diameter_m(), conservation.rays_per_leaf);
+double escaped_flux_lm(ImState& state, const EmitterSet& sources, int rays_per_leaf) {
+  if (sources.natural.part != NaturalPart::none) return 0.0;
+  const double epsilon = state.prepared().visibility().ray_epsilon_m;
+  const double far = 100.0 * state.prepared().scene_diameter_m();
+  std::vector<EscapeEstimate> escapes(sources.surfaces.size() + sources.luminaires.size());
+  tbb::parallel_for(std::size_t{0}, escapes.size(), [&](std::size_t k) {
+    const auto& rays = state.prepared().rays();
+    escapes[k] = k < sources.surfaces.size()
+                     ? estimate_escape(*sources.surfaces[k], rays, epsilon, far, rays_per_leaf)
+                     : estimate_escape(sources.luminaires[k - sources.surfaces.size()]->luminaire,
+                                       rays, epsilon, far, kLuminaireEscapeRaysPerAxis);
   });
-  double escaped = 0.0, sent_abs = 0.0;
+  double escaped = 0.0;
   for (const EscapeEstimate& e : escapes) {
     escaped += e.escaped_lm;
-    stats.rays_cast += e.rays;
+    state.stats().rays_cast += e.rays;
   }
+  return escaped;
+}
+
+double balance_factor(ImState& state, const EmitterSet& sources, double sent_lm, double received_lm,
+                      double escaped, const EnergyConservation& conservation) {
+  double sent_abs = 0.0;
   for (const auto& t : sources.surfaces) sent_abs += t->abs_flux_lm;
-  auto& energy = stats.energy_lm;
+  auto& energy = state.stats().energy_lm;
   if (std::abs(sent_lm) < 0.5 * sent_abs || received_lm * sent_lm <= 0.0) {
     energy["renormalisations_refused"] += 1.0;
     return 1.0;
@@ -127,9 +142,11 @@ double balance_factor(ImState& state, const EmitterSet& sources, double sent_lm,
 }
 
 double conserve_energy(ImState& state, const EmitterSet& sources, double sent_lm,
-                       double received_lm, const EnergyConservation& conservation,
+                       double received_lm, double escaped_lm,
+                       const EnergyConservation& conservation,
                        std::vector<ReceiverOutcome>& outcomes) {
-  const double factor = balance_factor(state, sources, sent_lm, received_lm, conservation);
+  const double factor =
+      balance_factor(state, sources, sent_lm, received_lm, escaped_lm, conservation);
   if (factor != 1.0)
     for (ReceiverOutcome& out : outcomes)
       if (out.mesh)

@@ -53,16 +53,22 @@ void update_residues_after_shot(ImState& state, int l);
 // What the receivers got of a shot (photometric lm, signed).
 double outcomes_flux_lm(const ImState& state, const std::vector<ReceiverOutcome>& outcomes);
 
+// What of a shot of these sources leaves the scene (photometric lm, measured by rays:
+// escape_estimate.hpp); counts the rays. 0 for natural light, whose flux is defined as what
+// the surfaces receive of it.
+double escaped_flux_lm(ImState& state, const EmitterSet& sources, int rays_per_leaf);
+
 // The factor that makes what the receivers got (`received_lm`) what the layer sent minus what
-// escaped (EnergyConservation); 1 when refused. A delta shot's quantities are signed: its sent
-// flux must not be a near-cancellation (a sun patch gone here, come there), where the ratio
-// means nothing.
+// escaped (`escaped_lm`, EnergyConservation); 1 when refused. A delta shot's quantities are signed:
+// its sent flux must not be a near-cancellation (a sun patch gone here, come there), where the
+// ratio means nothing.
 double balance_factor(ImState& state, const EmitterSet& sources, double sent_lm, double received_lm,
-                      const EnergyConservation& conservation);
+                      double escaped_lm, const EnergyConservation& conservation);
 
 // Rescales a reflected shot's meshes by balance_factor. Returns the factor applied.
 double conserve_energy(ImState& state, const EmitterSet& sources, double sent_lm,
-                       double received_lm, const EnergyConservation& conservation,
+                       double received_lm, double escaped_lm,
+                       const EnergyConservation& conservation,
                        std::vector<ReceiverOutcome>& outcomes);
 
 // Whether a shot of these sources is direct light (not rescaled by EnergyConservation).
