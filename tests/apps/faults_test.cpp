@@ -29,7 +29,8 @@ using testing::scratch_dir;
 const std::string kScenes = std::string(IMRAD_SOURCE_DIR) + "/data/scenes/";
 
 bool ends_with(const std::string& text, const std::string& tail) {
-  return text.size() >= tail.size() && text.compare(text.size() - tail.size(), tail.size(), tail) == 0;
+  return text.size() >= tail.size() &&
+         text.compare(text.size() - tail.size(), tail.size(), tail) == 0;
 }
 
 // Every file is complete and no temporary (".NAME.tmp-PID-N") is left.
@@ -131,8 +132,8 @@ TEST(Faults, SigtermEndsARunAsCtrlCDoesAndLeavesNoPartialFile) {
     const pid_t pid = start_solve(scene, out);
     ASSERT_GT(pid, 0);
     std::this_thread::sleep_for(std::chrono::milliseconds(delay_ms));
-    SCOPED_TRACE("signal " + std::to_string(signal_number) + " after " +
-                 std::to_string(delay_ms) + " ms");
+    SCOPED_TRACE("signal " + std::to_string(signal_number) + " after " + std::to_string(delay_ms) +
+                 " ms");
     expect_ended_by(pid, signal_number);
     expect_only_complete_files(out);
   }

@@ -26,9 +26,8 @@ Scene room() {
 
 void add_floor_face(Scene& scene, const Polygon& polygon, const std::string& layer) {
   scene.layers.push_back(Layer{layer});
-  scene.surfaces.push_back(testing::make_surface(static_cast<int>(scene.surfaces.size()),
-                                                 polygon, static_cast<int>(scene.layers.size() - 1),
-                                                 0));
+  scene.surfaces.push_back(testing::make_surface(static_cast<int>(scene.surfaces.size()), polygon,
+                                                 static_cast<int>(scene.layers.size() - 1), 0));
 }
 
 // Points on the walls and the ceiling, 5 mm in front of them, facing into the room.
@@ -68,8 +67,8 @@ std::vector<double> reflected_lux(const Scene& scene, std::vector<CoveredFace>* 
 void expect_same_light(const std::vector<double>& got, const std::vector<double>& plain) {
   ASSERT_EQ(got.size(), plain.size());
   for (std::size_t i = 0; i < got.size(); ++i)
-    EXPECT_NEAR(got[i] / plain[i], 1.0, 0.01) << "probe " << i << ": " << got[i] << " against "
-                                              << plain[i];
+    EXPECT_NEAR(got[i] / plain[i], 1.0, 0.01)
+        << "probe " << i << ": " << got[i] << " against " << plain[i];
 }
 
 // The room without the extra face, solved once for both tests.

@@ -21,7 +21,8 @@ Scene floor_under_lamp(double rho) {
   scene.materials = {Material{"floor", {rho}, 0.0, false, 1.0}};
   scene.layers.push_back(Layer{"floor"});
   const double h = kSide / 2;
-  scene.surfaces.push_back(testing::make_surface(0, testing::rect_z(-h, -h, h, h, 0.0, true), 0, 0));
+  scene.surfaces.push_back(
+      testing::make_surface(0, testing::rect_z(-h, -h, h, h, 0.0, true), 0, 0));
   testing::add_isotropic(scene, Vec3(0, 0, kHeight), kCandela, "lamp");
   return scene;
 }

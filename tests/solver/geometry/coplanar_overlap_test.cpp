@@ -42,9 +42,9 @@ TEST(CoplanarOverlap, TheSmallerOrTheLaterFaceCovers) {
 TEST(CoplanarOverlap, OtherPlanesFacingsAndEdgeContactsAreNotCovering) {
   const std::vector<PlanarFace> faces = {
       face(0, rect_z(0, 0, 4, 3, 0, true)),
-      face(1, rect_z(1, 1, 2, 2, 1e-4, true)),   // above the tolerance: a thin object
-      face(2, rect_z(1, 1, 2, 2, 0, false)),     // back to back
-      face(3, rect_z(4, 0, 5, 3, 0, true)),      // meets along an edge
+      face(1, rect_z(1, 1, 2, 2, 1e-4, true)),       // above the tolerance: a thin object
+      face(2, rect_z(1, 1, 2, 2, 0, false)),         // back to back
+      face(3, rect_z(4, 0, 5, 3, 0, true)),          // meets along an edge
       face(4, rect_z(0.5, 0.5, 1, 1, 5e-7, true))};  // within it: covers
   const std::vector<CoveredFace> found = find_covered_faces(faces, 1e-6);
   ASSERT_EQ(found.size(), 1u);
