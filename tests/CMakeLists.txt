@@ -76,6 +76,9 @@ if(IMRAD_WITH_VTK AND IMRAD_WITH_APPS)
   # Every output file opened as ParaView opens it (viz/paraview/check_outputs.py): with pvpython
   # when it is installed, else with python3-vtk9's XML readers (Debian's paraview package
   # conflicts with libvtk9-dev, docs/user/paraview.md), so the check always runs.
+  # scripts/paraview unpacks Debian's ParaView into build/paraview (its packages conflict
+  # with python3-vtk9); an installed pvpython is the fallback.
+  find_program(IMRAD_PVPYTHON pvpython PATHS ${PROJECT_SOURCE_DIR}/build/paraview NO_DEFAULT_PATH)
   find_program(IMRAD_PVPYTHON pvpython)
   find_program(IMRAD_VTK_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH)
   if(IMRAD_PVPYTHON)
