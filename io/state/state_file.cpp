@@ -223,6 +223,11 @@ void write_payload(StateWriter& w, const ImState& state, const ShootingOptions& 
   for (std::size_t l = 0; l < state.layer_count(); ++l)
     for (std::size_t s = 0; s < surfaces; ++s)
       w.f64(state.residue(static_cast<int>(l), static_cast<int>(s)));
+  w.u32(tag("BOOK"));
+  w.u64(state.layer_count() * surfaces);
+  for (std::size_t l = 0; l < state.layer_count(); ++l)
+    for (std::size_t s = 0; s < surfaces; ++s)
+      w.f64(state.residual_booking(static_cast<int>(l), static_cast<int>(s)));
 
   w.u32(tag("MESH"));
   for (std::size_t l = 0; l < state.layer_count(); ++l)
@@ -314,6 +319,12 @@ void restore(StateReader& in, ImState& state, LoadedState& out) {
   for (std::size_t l = 0; l < layers; ++l)
     for (std::size_t s = 0; s < surfaces; ++s)
       state.set_residue(static_cast<int>(l), static_cast<int>(s), in.f64());
+  in.expect_tag(tag("BOOK"), "energy bookings");
+  if (in.count(8) != layers * surfaces)
+    in.corrupt("the energy bookings do not match layers x surfaces");
+  for (std::size_t l = 0; l < layers; ++l)
+    for (std::size_t s = 0; s < surfaces; ++s)
+      state.set_residual_booking(static_cast<int>(l), static_cast<int>(s), in.f64());
 
   in.expect_tag(tag("MESH"), "meshes");
   for (std::size_t l = 0; l < layers; ++l)

@@ -203,6 +203,9 @@ void write_layer(StateWriter& out, const LayerSources& sources, const LayerRecor
   out.f64(layer.received_lm);
   out.f64(layer.abs_raw_received_lm);
   out.f64(layer.escaped_lm);
+  out.f64(layer.booked_sent_lm);
+  out.f64(layer.booked_escaped_lm);
+  out.f64(layer.booking);
   out.boolean(sources.reflects);
   out.u8(static_cast<std::uint8_t>(sources.natural));
 }
@@ -253,6 +256,9 @@ void read_layer(StateReader& in, std::size_t surfaces, int bands, LayerSources& 
   layer.received_lm = in.f64();
   layer.abs_raw_received_lm = in.f64();
   layer.escaped_lm = in.f64();
+  layer.booked_sent_lm = in.f64();
+  layer.booked_escaped_lm = in.f64();
+  layer.booking = in.f64();
   sources.reflects = in.boolean();
   const std::uint8_t natural = in.u8();
   if (natural > 2) in.corrupt(fmt::format("natural light part {}", natural));

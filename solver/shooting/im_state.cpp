@@ -22,10 +22,14 @@ void ImState::resize_tables(std::size_t old_layers, std::size_t old_surfaces) {
   // Grow the (layer × surface) tables: new rows for new layers, new columns for new surfaces.
   const std::size_t surfaces = prepared_.receivers().size();
   std::vector<double> residues(layers_.size() * surfaces, 0.0);
+  std::vector<double> bookings(layers_.size() * surfaces, 1.0);
   for (std::size_t l = 0; l < old_layers; ++l)
-    for (std::size_t s = 0; s < old_surfaces; ++s)
+    for (std::size_t s = 0; s < old_surfaces; ++s) {
       residues[l * surfaces + s] = residues_[l * old_surfaces + s];
+      bookings[l * surfaces + s] = residual_booking_[l * old_surfaces + s];
+    }
   residues_ = std::move(residues);
+  residual_booking_ = std::move(bookings);
   meshes_.resize(layers_.size());
   residual_.resize(layers_.size());
   for (auto& per_layer : meshes_) per_layer.resize(surfaces);
@@ -83,6 +87,8 @@ void ImState::remove_layer(int l) {
   LayerRecord& layer = this->layer(l);
   layer.sent_flux_lm = 0.0;
   layer.escaped_lm = 0.0;
+  layer.booked_sent_lm = 0.0;
+  layer.booked_escaped_lm = 0.0;
   layer.raw_received_lm = 0.0;
   layer.received_lm = 0.0;
   layer.abs_raw_received_lm = 0.0;
@@ -164,6 +170,7 @@ void ImState::copy_meshes_into_residual(int surface) {
     const InteractionMesh* m = mesh(static_cast<int>(l), surface);
     at(residual_, static_cast<int>(l), surface) =
         m ? std::make_unique<InteractionMesh>(*m) : nullptr;
+    residual_booking_[idx(static_cast<int>(l), surface)] = layers_[l].booking;
   }
 }
 

@@ -27,6 +27,11 @@ struct LayerRecord {
   // What of that left the scene, measured by rays (escape_estimate.hpp; 0 for natural light,
   // whose sent flux is what the surfaces received), with the delta shots since.
   double escaped_lm = 0.0;
+  // The energy ledger (energy_ledger.hpp): the flux the latest shot sent and lost as the
+  // ledger counts them, and the factor each mesh IM(l,·) counts with.
+  double booked_sent_lm = 0.0;
+  double booked_escaped_lm = 0.0;
+  double booking = 1.0;
   // What IM(l,·) received before and after EnergyConservation rescaled it (photometric lm,
   // signed), over its latest whole shot and the delta shots since, and Σ |before|: the ratio
   // is the scale of the meshes, applied to the patches a partial re-shoot recomputes.
@@ -46,6 +51,8 @@ struct LayerRecord {
   // escaped of it.
   void scale_received(double factor) {
     escaped_lm *= factor;
+    booked_sent_lm *= factor;
+    booked_escaped_lm *= factor;
     raw_received_lm *= factor;
     received_lm *= factor;
     abs_raw_received_lm *= std::abs(factor);
@@ -93,8 +100,13 @@ class ImState {
   InteractionMesh* residual_mesh_for_update(int l, int surface) {
     return at(residual_, l, surface).get();
   }
-  // RM(·,R) ← IM(·,R) for every layer (after R's layer has shot).
+  // RM(·,R) ← IM(·,R) for every layer (after R's layer has shot), with their bookings.
   void copy_meshes_into_residual(int surface);
+  // The factor RM(l,R) counts with in the energy ledger: IM(l,R)'s when it was copied.
+  double residual_booking(int l, int surface) const { return residual_booking_[idx(l, surface)]; }
+  void set_residual_booking(int l, int surface, double b) {
+    residual_booking_[idx(l, surface)] = b;
+  }
   std::vector<const InteractionMesh*> incoming_meshes(int surface) const;
 
   // res(E,R) in lm (photometric).
@@ -161,6 +173,7 @@ class ImState {
   std::vector<LayerRecord> layers_;
   MeshGrid meshes_, residual_;
   std::vector<double> residues_;
+  std::vector<double> residual_booking_;
   std::unique_ptr<SkyViewCache> sky_views_ = std::make_unique<SkyViewCache>();
   Stats stats_;
   std::shared_ptr<const SurfaceSolution> surface_solution_;

@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "solver/mesh/mesh_sum.hpp"
+#include "solver/shooting/energy_ledger.hpp"
 #include "solver/shooting/residues.hpp"
 #include "solver/shooting/shot_meshes.hpp"
 
@@ -88,6 +89,11 @@ void balance_and_refresh(ImState& state, int l, const EmitterSet& last_shot,
     layer.sent_flux_lm = received_flux_lm(state, l);
     state.scene_for_change().layer(l).source_flux_lm = layer.sent_flux_lm;
   }
+  double sent_lm = 0.0;
+  for (const LuminaireEmitter* e : last_shot.luminaires)
+    sent_lm += e->luminaire.distribution.total_flux_lm();
+  for (const auto& t : last_shot.surfaces) sent_lm += t->flux_lm;
+  book_shot(state, l, sent_lm, layer.escaped_lm);
 }
 
 }  // namespace

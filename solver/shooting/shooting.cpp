@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "solver/mesh/mesh_sum.hpp"
+#include "solver/shooting/energy_ledger.hpp"
 #include "solver/shooting/escape_estimate.hpp"
 #include "solver/shooting/residues.hpp"
 #include "solver/shooting/shot_meshes.hpp"
@@ -95,6 +96,7 @@ double shoot_layer(ImState& state, int l, double threshold,
   layer.last_threshold = threshold;
   layer.sent_flux_lm = sent_lm;
   layer.escaped_lm = escaped_lm;
+  book_shot(state, l, sent_lm, escaped_lm);
   return seconds_since(start);
 }
 
@@ -116,6 +118,7 @@ double shoot_layer_delta(ImState& state, int l, double threshold,
   if (std::abs(sent_lm) < 0.98 * sent_abs_lm)
     parts = {state.delta_emitter_set(l, DeltaPart::positive),
              state.delta_emitter_set(l, DeltaPart::negative)};
+  const DeltaBooking booking = prepare_delta_booking(state, l);
   for (int s : state.sources(l).surfaces) state.copy_meshes_into_residual(s);
 
   const auto& receivers = state.prepared().receivers();
@@ -130,6 +133,7 @@ double shoot_layer_delta(ImState& state, int l, double threshold,
       floors[i] = std::abs(weighted_flux_lm(*m, ones, weights)) / receivers[i].area_m2;
   // IM(l,R) + the parts' ΔIM; null where no part reached R (IM(l,R) stays as it is).
   std::vector<std::unique_ptr<InteractionMesh>> sums(receivers.size());
+  double delta_escaped_lm = 0.0;
   for (const EmitterSet& part : parts) {
     if (part.empty()) continue;
     double part_lm = 0.0;
@@ -138,6 +142,7 @@ double shoot_layer_delta(ImState& state, int l, double threshold,
     const double raw_lm = outcomes_flux_lm(state, outcomes);
     const double escaped_lm = escaped_flux_lm(state, part, conservation.rays_per_leaf);
     layer.escaped_lm += escaped_lm;
+    delta_escaped_lm += escaped_lm;
     double factor = 1.0;
     if (conservation.enabled && part_lm != 0.0) {
       EnergyConservation delta_conservation = conservation;
@@ -167,6 +172,7 @@ double shoot_layer_delta(ImState& state, int l, double threshold,
   layer.shots += 1;
   layer.last_threshold = threshold;
   layer.sent_flux_lm += sent_lm;
+  book_delta_shot(state, l, booking, sent_lm, delta_escaped_lm);
   return seconds_since(start);
 }
 
@@ -342,50 +348,26 @@ void update_mesh_stats(ImState& state) {
 
 void update_energy_stats(ImState& state) {
   Stats& stats = state.stats();
-  const auto& weights = state.prepared().photopic_weights();
-  stats.energy_lm.clear();
-  double absorbed = 0.0, received = 0.0, unshot = 0.0, sent = 0.0;
+  auto& energy = stats.energy_lm;
+  energy.clear();
+  const EnergyTerms t = energy_terms(state);
+  energy["emitted"] = t.emitted_lm;
+  energy["absorbed"] = t.absorbed_lm;
+  energy["escaped"] = t.escaped_lm;
+  energy["unshot"] = t.unshot_lm;
+  energy["overshot"] = t.overshot_lm;
+  energy["residue"] = state.total_residue();
+  energy["balance_error"] =
+      t.emitted_lm - t.absorbed_lm - t.escaped_lm - t.unshot_lm + t.overshot_lm;
+  // How far the meshes' flux is from what their shots delivered: their integration error.
+  double integration = 0.0;
   for (std::size_t l = 0; l < state.layer_count(); ++l)
-    sent += state.layer(static_cast<int>(l)).sent_flux_lm;
-  std::vector<double> absorbed_by_layer(state.layer_count(), 0.0);
-  for (const ReceiverSurface& r : state.prepared().receivers()) {
-    if (!r.active()) continue;
-    std::vector<double> absorptance(r.reflectance.size());
-    for (std::size_t b = 0; b < absorptance.size(); ++b) absorptance[b] = 1.0 - r.reflectance[b];
-    const std::vector<double> ones(r.reflectance.size(), 1.0);
-    for (std::size_t e = 0; e < state.layer_count(); ++e) {
-      const InteractionMesh* m = state.mesh(static_cast<int>(e), r.surface_id);
-      if (m != nullptr) {
-        const double a = weighted_flux_lm(*m, absorptance, weights);
-        absorbed += a;
-        absorbed_by_layer[static_cast<std::size_t>(r.layer)] += a;
-        received += weighted_flux_lm(*m, ones, weights);
-      }
-      unshot += residual_flux(m, state.residual_mesh(static_cast<int>(e), r.surface_id), r, weights)
-                    .signed_lm;
-    }
-  }
-  double emitted = 0.0;
-  for (std::size_t l = 0; l < state.layer_count(); ++l)
-    if (state.layer(static_cast<int>(l)).sources_shot)
-      emitted += state.sources(static_cast<int>(l)).source_flux_lm;
-  stats.energy_lm["emitted"] = emitted;
-  stats.energy_lm["absorbed"] = absorbed;
-  // Measured by rays at each layer's latest shot: zero in a closed scene. The balance's error
-  // is then what the meshes received beyond what was sent minus what escaped: the kernels'
-  // integration error (the meshes hold exact point values, not exact fluxes).
-  double escaped = 0.0;
-  for (std::size_t l = 0; l < state.layer_count(); ++l)
-    escaped += state.layer(static_cast<int>(l)).escaped_lm;
-  stats.energy_lm["escaped"] = escaped;
-  stats.energy_lm["received"] = received;
-  stats.energy_lm["sent"] = sent;
-  stats.energy_lm["unshot"] = unshot;
-  stats.energy_lm["residue"] = state.total_residue();
-  stats.energy_lm["balance_error"] = emitted - absorbed - escaped - unshot;
+    if (state.layer(static_cast<int>(l)).shots > 0)
+      integration = std::max(integration, std::abs(state.layer(static_cast<int>(l)).booking - 1.0));
+  energy["integration_error_max_percent"] = 100.0 * integration;
   for (std::size_t l = 0; l < state.layer_count(); ++l)
     if (!state.sources(static_cast<int>(l)).surfaces.empty())
-      stats.energy_lm["absorbed_" + state.prepared().scene().layers[l].name] = absorbed_by_layer[l];
+      energy["absorbed_" + state.prepared().scene().layers[l].name] = t.absorbed_by_layer_lm[l];
 }
 
 }  // namespace imrad
