@@ -1,8 +1,12 @@
 #include "apps/output_files.hpp"
 
+#include <sys/stat.h>
+
 #include <chrono>
+#include <system_error>
 
 #include "io/output/table_writer.hpp"
+#include "io/output/write_failure.hpp"
 #include "io/vtk/exr_writer.hpp"
 #include "io/vtk/vtk_writer.hpp"
 #include "solver/results/grid_results.hpp"
@@ -10,8 +14,25 @@
 
 namespace imrad {
 
+namespace {
+
+// Device and inode of a folder; (0, 0) when it does not exist.
+std::pair<unsigned long, unsigned long> folder_id(const std::filesystem::path& dir) {
+  struct stat info {};
+  if (::stat(dir.c_str(), &info) != 0 || !S_ISDIR(info.st_mode)) return {0, 0};
+  return {static_cast<unsigned long>(info.st_dev), static_cast<unsigned long>(info.st_ino)};
+}
+
+}  // namespace
+
 OutputFolder::OutputFolder(std::filesystem::path dir) : layout_(std::move(dir)) {
   std::filesystem::create_directories(layout_.steps_dir());
+  folder_id_ = folder_id(layout_.dir());
+}
+
+void OutputFolder::check_folder() const {
+  if (folder_id(layout_.dir()) != folder_id_)
+    throw write_failure(layout_.dir(), std::make_error_code(std::errc::no_such_file_or_directory));
 }
 
 const MultiBlockResult& OutputFolder::result_of(const ImState& state) {
@@ -27,6 +48,7 @@ void OutputFolder::write_step(const ImState& state) {
   // Named and timed by step number (a change may add no iteration); the iteration is in the
   // step's field data.
   const std::string name = OutputLayout::step_name(steps_.size());
+  check_folder();
   write_vtm(result_of(state), layout_.dir() / name);
   steps_.push_back(PvdStep{static_cast<double>(steps_.size()), name});
   // Rewritten after each step: an interrupted run leaves the last complete step listed.
@@ -34,6 +56,7 @@ void OutputFolder::write_step(const ImState& state) {
 }
 
 void OutputFolder::write_final(ImState& state) {
+  check_folder();
   write_vtm(result_of(state), layout_.result());
   write_vtm(build_interaction_mesh_result(state), layout_.interaction_meshes());
   if (state.prepared().scene().grids.empty()) return;

@@ -24,8 +24,12 @@ class OutputFolder {
   // change): the last step and result.vtm are the same state, and HR's blocks gather through
   // its links.
   const MultiBlockResult& result_of(const ImState& state);
+  // The folder made at the start, still there: one deleted (and made again by no one or by
+  // another program) during the run is a write error, not a place to go on writing.
+  void check_folder() const;
 
   OutputLayout layout_;
+  std::pair<unsigned long, unsigned long> folder_id_{0, 0};  // device and inode
   std::vector<PvdStep> steps_;
   std::optional<MultiBlockResult> last_result_;
   std::pair<int, std::size_t> last_key_{-1, 0};  // (iterations, changes) it was built at

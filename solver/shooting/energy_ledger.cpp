@@ -75,14 +75,14 @@ DeltaBooking prepare_delta_booking(const ImState& state, int l) {
 void book_delta_shot(ImState& state, int l, const DeltaBooking& before, double sent_lm,
                      double escaped_lm) {
   LayerRecord& layer = state.layer(l);
-  const double escaped_booked =
-      sent_lm != 0.0 ? escaped_lm * before.sent_booked_lm / sent_lm : 0.0;
+  const double escaped_booked = sent_lm != 0.0 ? escaped_lm * before.sent_booked_lm / sent_lm : 0.0;
   layer.booked_sent_lm += before.sent_booked_lm;
   layer.booked_escaped_lm += escaped_booked;
   const double received = mesh_flux_lm(state, l);
-  layer.booking = received > 0.0 ? (before.received_booked_lm + before.sent_booked_lm -
-                                    escaped_booked) / received
-                                 : 1.0;
+  layer.booking =
+      received > 0.0
+          ? (before.received_booked_lm + before.sent_booked_lm - escaped_booked) / received
+          : 1.0;
 }
 
 EnergyTerms energy_terms(const ImState& state) {
@@ -109,8 +109,8 @@ EnergyTerms energy_terms(const ImState& state) {
         if (r.reflects()) pending += booking * weighted_flux_lm(*m, r.reflectance, weights);
       }
       if (const InteractionMesh* rm = state.residual_mesh(ei, r.surface_id); rm && r.reflects())
-        pending -=
-            state.residual_booking(ei, r.surface_id) * weighted_flux_lm(*rm, r.reflectance, weights);
+        pending -= state.residual_booking(ei, r.surface_id) *
+                   weighted_flux_lm(*rm, r.reflectance, weights);
     }
     (pending >= 0.0 ? t.unshot_lm : t.overshot_lm) += std::abs(pending);
   }

@@ -4,8 +4,8 @@
 // flux: IM(l,·) counts with layer l's `booking` factor, RM(l,R) with the factor IM(l,R) had
 // when it was copied. A reflecting layer's booked sent flux is its surfaces' booked reflected
 // flux ρ Σ RM. Then emitted = absorbed + escaped + unshot − overshot exactly, every term ≥ 0
-// and measured, none taking up another's error: the meshes' integration error (they hold exact point
-// values, not exact fluxes) is what the booking factors differ from 1 by.
+// and measured, none taking up another's error: the meshes' integration error (they hold exact
+// point values, not exact fluxes) is what the booking factors differ from 1 by.
 #include <vector>
 
 #include "solver/shooting/im_state.hpp"

@@ -86,8 +86,10 @@ TEST(Faults, AFullDiskIsOneLineExitOneAndNoPartialFile) {
   EXPECT_GE(failed_runs, 3);
 }
 
-// Starts `imrad solve SCENE -o OUT --quiet`, its output discarded.
-pid_t start_solve(const std::string& scene, const std::filesystem::path& out) {
+// Starts `imrad solve SCENE -o OUT --quiet`, its stdout discarded, its stderr to `err` (or
+// discarded).
+pid_t start_solve(const std::string& scene, const std::filesystem::path& out,
+                  const std::filesystem::path& err = "/dev/null") {
   std::vector<std::string> args = {IMRAD_EXE, "solve", scene, "-o", out.string(), "--quiet"};
   std::vector<char*> argv;
   for (std::string& a : args) argv.push_back(a.data());
@@ -95,7 +97,7 @@ pid_t start_solve(const std::string& scene, const std::filesystem::path& out) {
   posix_spawn_file_actions_t quiet;
   posix_spawn_file_actions_init(&quiet);
   posix_spawn_file_actions_addopen(&quiet, 1, "/dev/null", O_WRONLY, 0);
-  posix_spawn_file_actions_addopen(&quiet, 2, "/dev/null", O_WRONLY, 0);
+  posix_spawn_file_actions_addopen(&quiet, 2, err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
   pid_t pid = 0;
   const int spawned = posix_spawn(&pid, IMRAD_EXE, &quiet, nullptr, argv.data(), environ);
   posix_spawn_file_actions_destroy(&quiet);
@@ -155,6 +157,29 @@ TEST(Faults, ASignalDuringAWriteLeavesNoTemporary) {
     expect_ended_by(pid, signal_number);
     expect_only_complete_files(out);
   }
+}
+
+// The output folder deleted while the run writes into it: the next write is one line naming
+// the folder and exit 1, not a folder made again with a series naming steps that are gone.
+TEST(Faults, AnOutputFolderThatVanishesIsOneLineExitOne) {
+  const auto dir = scratch_dir("vanished");
+  const auto out = dir / "out";
+  const auto err = dir / "stderr.txt";
+  const pid_t pid = start_solve(kScenes + "daylit_office_changes.json", out, err);
+  ASSERT_GT(pid, 0);
+  const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  while (!std::filesystem::exists(out / "steps" / "step_0000.vtm") &&
+         std::chrono::steady_clock::now() < give_up) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  std::filesystem::remove_all(out);
+  int raw = 0;
+  ASSERT_EQ(::waitpid(pid, &raw, 0), pid);
+  ASSERT_TRUE(WIFEXITED(raw));
+  EXPECT_EQ(WEXITSTATUS(raw), 1);
+  const std::string message = read_file(err);
+  EXPECT_EQ(message, "imrad: cannot write " + out.string() + ": No such file or directory\n");
+  expect_only_complete_files(out);
 }
 
 }  // namespace
