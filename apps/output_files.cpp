@@ -5,6 +5,7 @@
 #include <chrono>
 #include <system_error>
 
+#include "io/output/atomic_file.hpp"
 #include "io/output/table_writer.hpp"
 #include "io/output/write_failure.hpp"
 #include "io/vtk/exr_writer.hpp"
@@ -15,6 +16,11 @@
 namespace imrad {
 
 namespace {
+
+// viz/paraview/open_in_paraview.py (apps/CMakeLists.txt makes it a string literal).
+constexpr const char* kParaViewScript =
+#include "apps/paraview_script.inc"
+    ;
 
 // Device and inode of a folder; (0, 0) when it does not exist.
 std::pair<unsigned long, unsigned long> folder_id(const std::filesystem::path& dir) {
@@ -59,6 +65,7 @@ void OutputFolder::write_final(ImState& state) {
   check_folder();
   write_vtm(result_of(state), layout_.result());
   write_vtm(build_interaction_mesh_result(state), layout_.interaction_meshes());
+  write_text_atomically(layout_.paraview_script(), kParaViewScript);
   if (state.prepared().scene().grids.empty()) return;
   const auto start = std::chrono::steady_clock::now();
   const std::vector<GridResult> grids = evaluate_grids(state);

@@ -103,7 +103,7 @@ if(IMRAD_WITH_VTK AND IMRAD_WITH_APPS)
                      --scene ${PROJECT_SOURCE_DIR}/data/scenes/daylit_office_changes.json
                      --work ${CMAKE_CURRENT_BINARY_DIR}/paraview_check_changes --every 0)
     set_tests_properties(ParaView.EveryFieldStaysPhysicalAfterTheChanges PROPERTIES
-                         LABELS paraview TIMEOUT 600)
+                         LABELS paraview TIMEOUT 600 FIXTURES_SETUP paraview_changes_output)
     if(IMRAD_PVPYTHON)
       add_test(NAME ParaView.FiguresScript
                COMMAND ${IMRAD_PVPYTHON} ${PROJECT_SOURCE_DIR}/viz/paraview/imrad_figures.py
@@ -115,6 +115,25 @@ if(IMRAD_WITH_VTK AND IMRAD_WITH_APPS)
     endif()
     set_tests_properties(ParaView.FiguresScript PROPERTIES LABELS paraview TIMEOUT 600
                          FIXTURES_REQUIRED paraview_output)
+    # The script written into every output folder, run as a user runs it: a linear scale for
+    # the office's downlights (E_total within 100:1), a log scale for the sun's patches beside
+    # its faint spill (E_sun over 1000:1).
+    if(IMRAD_PVPYTHON)
+      add_test(NAME ParaView.OpenInParaViewScriptLinear
+               COMMAND ${IMRAD_PVPYTHON} ${PARAVIEW_WORK}/out/open_in_paraview.py
+                       --screenshot ${PARAVIEW_WORK}/figures/open_in_paraview.png)
+      set_tests_properties(ParaView.OpenInParaViewScriptLinear PROPERTIES LABELS paraview
+                           TIMEOUT 600 FIXTURES_REQUIRED paraview_output
+                           PASS_REGULAR_EXPRESSION "E_total \\(lux\\), linear scale")
+      add_test(NAME ParaView.OpenInParaViewScriptLog
+               COMMAND ${IMRAD_PVPYTHON}
+                       ${CMAKE_CURRENT_BINARY_DIR}/paraview_check_changes/out/open_in_paraview.py
+                       --array E_sun
+                       --screenshot ${CMAKE_CURRENT_BINARY_DIR}/paraview_check_changes/open.png)
+      set_tests_properties(ParaView.OpenInParaViewScriptLog PROPERTIES LABELS paraview
+                           TIMEOUT 600 FIXTURES_REQUIRED paraview_changes_output
+                           PASS_REGULAR_EXPRESSION "E_sun \\(lux\\), log scale")
+    endif()
   endif()
 
   # End-to-end tests of the imrad command (exit codes, files written, probe accuracy).

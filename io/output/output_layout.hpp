@@ -15,6 +15,8 @@ class OutputLayout {
   std::filesystem::path interaction_meshes() const { return dir_ / "interaction_meshes.vtm"; }
   std::filesystem::path grids() const { return dir_ / "grids.vtm"; }
   std::filesystem::path stats() const { return dir_ / "stats.json"; }
+  // A ParaView script that opens result.vtm with good defaults (viz/paraview).
+  std::filesystem::path paraview_script() const { return dir_ / "open_in_paraview.py"; }
   // The time series of result blocks: one step after the solve and after each change.
   std::filesystem::path series() const { return dir_ / "solve.pvd"; }
   std::filesystem::path steps_dir() const { return dir_ / kStepsFolder; }

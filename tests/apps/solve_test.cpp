@@ -48,7 +48,8 @@ TEST(Solve, OccluderSceneWritesReadableResults) {
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_TRUE(r.err.empty()) << r.err;  // --quiet
   const auto out = dir / "out";
-  for (const char* f : {"result.vtm", "interaction_meshes.vtm", "stats.json", "solve.pvd"})
+  for (const char* f :
+       {"result.vtm", "interaction_meshes.vtm", "stats.json", "solve.pvd", "open_in_paraview.py"})
     EXPECT_TRUE(std::filesystem::exists(out / f)) << f;
 
   auto result = read_vtm(out / "result.vtm");

@@ -6,9 +6,9 @@ Usage:
 
 Writes into FIGDIR (default OUTDIR/figures):
   e_total.png                  the converged solution (result.vtm, or step N of solve.pvd)
-                               coloured by E_total [lux]
+                               coloured by E_total (lux)
   mesh_<LAYER>.png             the interaction mesh of LAYER (interaction_meshes.vtm): its
-                               leaves as lines over E_<LAYER> [lux]
+                               leaves as lines over E_<LAYER> (lux)
   share_<LAYER>.png            LAYER's share of E_total in percent on every surface
   per_layer_contribution.csv   layer, flux_lm (the integral of E_<layer> over every surface),
                                share_percent of the integral of E_total
@@ -97,17 +97,45 @@ def new_view(size):
     return view
 
 
-def show_coloured(source, view, array, title, unit):
+LOG_SCALE_ABOVE = 100.0  # max / min of the positive values: sun patches beside shade
+
+
+def positive_range(source, array):
+    """Smallest positive and largest value of a point array over every block."""
+    data = servermanager.Fetch(source)
+    lo, hi = math.inf, 0.0
+    iterator = data.NewIterator()
+    iterator.InitTraversal()
+    while not iterator.IsDoneWithTraversal():
+        values = iterator.GetCurrentDataObject().GetPointData().GetArray(array)
+        if values is not None:
+            for k in range(values.GetNumberOfTuples()):
+                v = values.GetValue(k)
+                if v > 0.0:
+                    lo, hi = min(lo, v), max(hi, v)
+        iterator.GoToNextItem()
+    return (lo, hi) if hi > 0.0 else (0.0, 1.0)
+
+
+def show_coloured(source, view, array, title, unit, allow_log=True):
+    """Perceptual colours (Inferno), logarithmic above 100:1 (`allow_log`), a legend titled
+    with the unit."""
     display = pv.Show(source, view)
     display.BackfaceRepresentation = "Cull Backface"
     display.Ambient, display.Diffuse = 1.0, 0.0
     pv.ColorBy(display, ("POINTS", array))
-    display.RescaleTransferFunctionToDataRange(True, False)
     lut = pv.GetColorTransferFunction(array)
-    lut.ApplyPreset("Blue to Red Rainbow", True)
+    lut.ApplyPreset("Inferno (matplotlib)", True)
+    lo, hi = positive_range(source, array)
+    if allow_log and lo > 0.0 and hi / lo > LOG_SCALE_ABOVE:
+        lut.RescaleTransferFunction(max(lo, hi * 1e-3), hi)
+        lut.UseLogScale = 1
+    else:
+        lut.UseLogScale = 0
+        lut.RescaleTransferFunction(0.0, hi)
     display.SetScalarBarVisibility(view, True)
     bar = pv.GetScalarBar(lut, view)
-    bar.Title, bar.ComponentTitle = title, f"[{unit}]"
+    bar.Title, bar.ComponentTitle = f"{title} ({unit})", ""
     bar.TitleColor = bar.LabelColor = [0.0, 0.0, 0.0]
     return display
 
@@ -164,7 +192,8 @@ def main(argv):
     share.ResultArrayName = f"share_{layer}_percent"
     share.Function = f"100 * E_{layer} / (E_total + 1e-30)"
     view = new_view(o["size"])
-    show_coloured(share, view, f"share_{layer}_percent", f"E_{layer} / E_total", "%")
+    show_coloured(share, view, f"share_{layer}_percent", f"E_{layer} / E_total", "%",
+                  allow_log=False)
     save(view, share, os.path.join(o["out"], f"share_{layer}.png"), o["size"])
     pv.Delete(view)
 
