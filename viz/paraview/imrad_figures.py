@@ -25,6 +25,9 @@ import xml.etree.ElementTree as ElementTree
 from paraview import servermanager
 from paraview import simple as pv
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import open_in_paraview  # noqa: E402  (beside this script: the colouring both use)
+
 
 def parse_args(argv):
     options = {"layer": None, "out": None, "size": "1600x1000", "step": None}
@@ -97,42 +100,12 @@ def new_view(size):
     return view
 
 
-LOG_SCALE_ABOVE = 100.0  # max / min of the positive values: sun patches beside shade
-
-
-def positive_range(source, array):
-    """Smallest positive and largest value of a point array over every block."""
-    data = servermanager.Fetch(source)
-    lo, hi = math.inf, 0.0
-    iterator = data.NewIterator()
-    iterator.InitTraversal()
-    while not iterator.IsDoneWithTraversal():
-        values = iterator.GetCurrentDataObject().GetPointData().GetArray(array)
-        if values is not None:
-            for k in range(values.GetNumberOfTuples()):
-                v = values.GetValue(k)
-                if v > 0.0:
-                    lo, hi = min(lo, v), max(hi, v)
-        iterator.GoToNextItem()
-    return (lo, hi) if hi > 0.0 else (0.0, 1.0)
-
-
 def show_coloured(source, view, array, title, unit, allow_log=True):
-    """Perceptual colours (Inferno), logarithmic above 100:1 (`allow_log`), a legend titled
-    with the unit."""
+    """Coloured as open_in_paraview.py colours (Inferno, logarithmic above 100:1 when
+    `allow_log`), a legend titled with the unit."""
     display = pv.Show(source, view)
     display.BackfaceRepresentation = "Cull Backface"
-    display.Ambient, display.Diffuse = 1.0, 0.0
-    pv.ColorBy(display, ("POINTS", array))
-    lut = pv.GetColorTransferFunction(array)
-    lut.ApplyPreset("Inferno (matplotlib)", True)
-    lo, hi = positive_range(source, array)
-    if allow_log and lo > 0.0 and hi / lo > LOG_SCALE_ABOVE:
-        lut.RescaleTransferFunction(max(lo, hi * 1e-3), hi)
-        lut.UseLogScale = 1
-    else:
-        lut.UseLogScale = 0
-        lut.RescaleTransferFunction(0.0, hi)
+    lut = open_in_paraview.colour_by(display, source, array, allow_log)
     display.SetScalarBarVisibility(view, True)
     bar = pv.GetScalarBar(lut, view)
     bar.Title, bar.ComponentTitle = f"{title} ({unit})", ""

@@ -73,6 +73,24 @@ def positive_range(source, array):
     return (lo, hi) if hi > 0.0 else (0.0, 1.0)
 
 
+def colour_by(display, source, array, allow_log=True):
+    """Inferno on `array`, logarithmic when its lit values span over 100:1 (`allow_log`).
+    Returns the colour transfer function. (imrad_figures.py colours through this too.)"""
+    display.Ambient, display.Diffuse = 1.0, 0.0  # the map's own colours, unshaded
+    pv.ColorBy(display, ("POINTS", array))
+    lut = pv.GetColorTransferFunction(array)
+    lut.ApplyPreset("Inferno (matplotlib)", True)
+    lo, hi = positive_range(source, array)
+    if allow_log and lo > 0.0 and hi / lo > LOG_SCALE_ABOVE:
+        # A log scale needs a positive minimum: the smallest lit value, at most 1e-3 of the top.
+        lut.RescaleTransferFunction(max(lo, hi * 1e-3), hi)
+        lut.UseLogScale = 1
+    else:
+        lut.UseLogScale = 0
+        lut.RescaleTransferFunction(0.0, hi)
+    return lut
+
+
 def main(argv):
     opts = options(argv)
     folder = here()
@@ -85,17 +103,7 @@ def main(argv):
     view = pv.GetActiveViewOrCreate("RenderView")
     display = pv.Show(result, view)
     display.BackfaceRepresentation = "Cull Backface"
-    display.Ambient, display.Diffuse = 1.0, 0.0  # the map's own colours, unshaded
-    pv.ColorBy(display, ("POINTS", array))
-    lut = pv.GetColorTransferFunction(array)
-    lut.ApplyPreset("Inferno (matplotlib)", True)
-    lo, hi = positive_range(result, array)
-    if lo > 0.0 and hi / lo > LOG_SCALE_ABOVE:
-        # A log scale needs a positive minimum: the smallest lit value, at most 1e-3 of the top.
-        lut.RescaleTransferFunction(max(lo, hi * 1e-3), hi)
-        lut.UseLogScale = 1
-    else:
-        lut.RescaleTransferFunction(0.0, hi)
+    lut = colour_by(display, result, array)
     display.SetScalarBarVisibility(view, True)
     bar = pv.GetScalarBar(lut, view)
     unit = unit_of(array)
@@ -118,7 +126,7 @@ def main(argv):
         sys.exit(0)
 
 
-# Options only when run as `pvpython open_in_paraview.py ...`: the ParaView GUI's own arguments
-# are not this script's.
-ARGV = sys.argv[1:] if sys.argv and sys.argv[0].endswith("open_in_paraview.py") else []
-main(ARGV)
+# Run as a script (pvpython, paraview --script), not when imported (imrad_figures.py). Options
+# only when run as `pvpython open_in_paraview.py ...`: the ParaView GUI's arguments are not its.
+if __name__ != "open_in_paraview":
+    main(sys.argv[1:] if sys.argv and sys.argv[0].endswith("open_in_paraview.py") else [])
