@@ -172,13 +172,22 @@ TEST(Faults, AnOutputFolderThatVanishesIsOneLineExitOne) {
          std::chrono::steady_clock::now() < give_up) {
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
   }
-  std::filesystem::remove_all(out);
+  // The run writes on meanwhile: a temporary it renames away can fail the removal, so again.
+  std::error_code ec;
+  for (int attempt = 0; attempt < 100; ++attempt) {
+    std::filesystem::remove_all(out, ec);
+    if (!ec) break;
+  }
+  ASSERT_FALSE(ec) << ec.message();
   int raw = 0;
   ASSERT_EQ(::waitpid(pid, &raw, 0), pid);
   ASSERT_TRUE(WIFEXITED(raw));
   EXPECT_EQ(WEXITSTATUS(raw), 1);
   const std::string message = read_file(err);
-  EXPECT_EQ(message, "imrad: cannot write " + out.string() + ": No such file or directory\n");
+  // The folder itself, or the file being written when it went.
+  EXPECT_EQ(message.rfind("imrad: cannot write " + out.string(), 0), 0u) << message;
+  EXPECT_NE(message.find(": No such file or directory\n"), std::string::npos) << message;
+  EXPECT_EQ(std::count(message.begin(), message.end(), '\n'), 1) << message;
   expect_only_complete_files(out);
 }
 
