@@ -18,8 +18,9 @@
 namespace imrad {
 
 inline constexpr std::uint32_t kStateFormatVersion =
-    8;  // 2: surfaces added by changes; 3: delta shots per change; 4: shaft re-shoots option; 5:
-        // sky views; 6: with blocked pieces; 7: layers' mesh scale; 8: the energy ledger
+    9;  // 2: surfaces added by changes; 3: delta shots per change; 4: shaft re-shoots option; 5:
+        // sky views; 6: with blocked pieces; 7: layers' mesh scale; 8: the energy ledger;
+        // 9: discontinuity meshing
 
 // `changes` holds the JSON text of the changes applied so far, in order (Change::raw_json):
 // a later change is validated against the scene as they left it. `options` gives the shooting

@@ -1,8 +1,29 @@
 #include "solver/geometry/polygon_split.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace imrad {
+namespace {
+
+// Both halves come from the same clip arithmetic (negating a plane is exact), so the points
+// the siblings share are bit-identical.
+PolygonSplit clip_both_sides(const Polygon& polygon, const Vec3& point, const Vec3& cut_normal) {
+  PolygonSplit split;
+  split.first = clip_by_plane(polygon, point, cut_normal);
+  split.second = clip_by_plane(polygon, point, -cut_normal);
+  for (Polygon* p : {&split.first, &split.second}) {
+    Polygon cleaned;
+    for (const Vec3& v : *p)
+      if (cleaned.empty() || (cleaned.back() - v).squaredNorm() > 1e-24) cleaned.push_back(v);
+    while (cleaned.size() > 1 && (cleaned.front() - cleaned.back()).squaredNorm() <= 1e-24)
+      cleaned.pop_back();
+    *p = std::move(cleaned);
+  }
+  return split;
+}
+
+}  // namespace
 
 double longest_edge_length(const Polygon& polygon) {
   double longest = 0.0;
@@ -31,20 +52,20 @@ PolygonSplit split_across_longest_edge(const Polygon& polygon, const Vec3& norma
   const Vec3 along = centroid - mid;
   Vec3 cut_normal = normal.cross(along);  // the cut line's normal, in the polygon's plane
   cut_normal.normalize();
+  return clip_both_sides(polygon, mid, cut_normal);
+}
 
-  // Both halves come from the same clip arithmetic (negating a plane is exact), so the points
-  // the siblings share are bit-identical.
-  PolygonSplit split;
-  split.first = clip_by_plane(polygon, mid, cut_normal);
-  split.second = clip_by_plane(polygon, mid, -cut_normal);
-  for (Polygon* p : {&split.first, &split.second}) {
-    Polygon cleaned;
-    for (const Vec3& v : *p)
-      if (cleaned.empty() || (cleaned.back() - v).squaredNorm() > 1e-24) cleaned.push_back(v);
-    while (cleaned.size() > 1 && (cleaned.front() - cleaned.back()).squaredNorm() <= 1e-24)
-      cleaned.pop_back();
-    *p = std::move(cleaned);
+std::optional<PolygonSplit> split_along_line(const Polygon& polygon, const Vec3& line_point,
+                                             const Vec3& cut_normal, double min_width_m) {
+  double below = 0.0, above = 0.0;
+  for (const Vec3& v : polygon) {
+    const double d = cut_normal.dot(v - line_point);
+    below = std::min(below, d);
+    above = std::max(above, d);
   }
+  if (above < min_width_m || -below < min_width_m) return std::nullopt;
+  PolygonSplit split = clip_both_sides(polygon, line_point, cut_normal);
+  if (split.first.size() < 3 || split.second.size() < 3) return std::nullopt;
   return split;
 }
 

@@ -3,6 +3,7 @@
 // of its longest edge and its vertex centroid. For a triangle this is longest-edge bisection,
 // for a parallelogram it halves the long side. Being a function of the polygon alone, two
 // meshes of one surface split identically, so the union of trees is the union of node sets.
+#include <optional>
 #include <utility>
 
 #include "solver/geometry/polygon.hpp"
@@ -15,6 +16,12 @@ struct PolygonSplit {
 
 // `normal` is the polygon's unit normal. Children keep the parent's orientation.
 PolygonSplit split_across_longest_edge(const Polygon& polygon, const Vec3& normal);
+
+// The polygon cut along the line through `line_point` whose in-plane unit normal is
+// `cut_normal` (first: the side it faces); a discontinuity split. None when the line leaves
+// less than `min_width_m` of the polygon on a side.
+std::optional<PolygonSplit> split_along_line(const Polygon& polygon, const Vec3& line_point,
+                                             const Vec3& cut_normal, double min_width_m);
 
 double longest_edge_length(const Polygon& polygon);
 

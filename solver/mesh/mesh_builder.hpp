@@ -7,6 +7,8 @@
 #include <span>
 #include <vector>
 
+#include "solver/mesh/candidate_samples.hpp"
+#include "solver/mesh/discontinuity_line.hpp"
 #include "solver/mesh/interaction_mesh.hpp"
 
 namespace imrad {
@@ -52,7 +54,8 @@ struct MeshBuildCounters {
 
 InteractionMesh build_interaction_mesh(const std::vector<Polygon>& pieces, const Vec3& normal,
                                        PointIlluminance& source, const RefinementSettings& settings,
-                                       MeshBuildCounters& counters);
+                                       MeshBuildCounters& counters,
+                                       const DiscontinuityLines* lines = nullptr);
 
 // Rebuilds IM(E,R) after a change that left its illuminance unchanged wherever `unchanged`
 // accepts a patch polygon (a shaft test: the change cannot be seen from there). Such a node of
@@ -68,10 +71,7 @@ InteractionMesh rebuild_interaction_mesh(const InteractionMesh& old,
                                          PointIlluminance& source,
                                          const RefinementSettings& settings,
                                          MeshBuildCounters& counters,
-                                         const std::function<bool(const Polygon&)>& unchanged);
-
-// Deterministic candidate sample points inside a convex polygon (Halton 2,3 over its bounding
-// rectangle in the plane), `count` of them at most, from `attempts` tries.
-std::vector<Vec3> candidate_samples(const Polygon& polygon, const Vec3& normal, int attempts);
+                                         const std::function<bool(const Polygon&)>& unchanged,
+                                         const DiscontinuityLines* lines = nullptr);
 
 }  // namespace imrad

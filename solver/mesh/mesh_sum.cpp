@@ -5,10 +5,15 @@
 #include <stdexcept>
 #include <unordered_map>
 
+#include "solver/mesh/overlay_sum.hpp"
 #include "solver/mesh/vertex_key.hpp"
 
 namespace imrad {
 namespace {
+
+// Two trees that split a node differently (along their own discontinuities): summed on
+// their overlay instead.
+struct TreesSplitApart {};
 
 class Summer {
  public:
@@ -97,6 +102,8 @@ class Summer {
     for (std::size_t k = 0; k < 2; ++k) {
       if (!exact[k]) continue;
       const auto& n = meshes_[k]->node(node[k]);
+      if (n.first_child >= 0 && !splits_alike(by, first, *meshes_[k], n.first_child))
+        throw TreesSplitApart{};
       for (std::size_t side = 0; side < 2; ++side) {
         if (n.first_child >= 0)
           child_node[side][k] = static_cast<std::size_t>(n.first_child) + side;
@@ -111,6 +118,18 @@ class Summer {
     out_.set_children(index, child[0]);
     for (std::size_t side = 0; side < 2; ++side)
       fill(child[side], child_node[side], child_exact[side]);
+  }
+
+  static bool splits_alike(const InteractionMesh& a, std::size_t first_a, const InteractionMesh& b,
+                           std::int32_t first_b) {
+    for (std::size_t side = 0; side < 2; ++side) {
+      const auto ia = a.node_vertex_ids(first_a + side);
+      const auto ib = b.node_vertex_ids(static_cast<std::size_t>(first_b) + side);
+      if (ia.size() != ib.size()) return false;
+      for (std::size_t v = 0; v < ia.size(); ++v)
+        if (a.vertex_position(ia[v]) != b.vertex_position(ib[v])) return false;
+    }
+    return true;
   }
 
   // A leaf's flux correction, so that its flux is the sum of the two meshes' over it: each
@@ -147,7 +166,11 @@ class Summer {
 InteractionMesh sum_meshes(const InteractionMesh& a, const InteractionMesh& b) {
   if (a.band_count() != b.band_count() || a.root_count() != b.root_count())
     throw std::invalid_argument("sum_meshes: the meshes cover different pieces or bands");
-  return Summer(a, b).run();
+  try {
+    return Summer(a, b).run();
+  } catch (const TreesSplitApart&) {
+    return sum_on_overlay(a, b);
+  }
 }
 
 }  // namespace imrad

@@ -1,6 +1,6 @@
 #include "solver/mesh/union_mesh.hpp"
 
-#include "solver/geometry/polygon_split.hpp"
+#include "solver/mesh/tree_overlay.hpp"
 
 namespace imrad {
 namespace {
@@ -12,51 +12,33 @@ struct Builder {
   bool flux_corrected;
   UnionTree& tree;
 
-  // nodes[k] = the node of mesh k covering `index` (its deepest ancestor-or-self), -1 = none;
-  // exact[k] = that node is this very node (not an ancestor).
-  void fill(std::size_t index, const std::vector<std::int64_t>& nodes,
-            const std::vector<bool>& exact) {
-    bool any_children = false;
-    for (std::size_t k = 0; k < meshes.size(); ++k)
-      if (nodes[k] >= 0 && exact[k] &&
-          meshes[k]->node(static_cast<std::size_t>(nodes[k])).first_child >= 0)
-        any_children = true;
-    if (!any_children) {
-      make_leaf(index, nodes, exact);
+  // covers[k]: mesh k's node containing node `index` (tree_overlay).
+  void fill(std::size_t index, std::vector<OverlayCover> covers) {
+    std::optional<OverlayChildren> children =
+        overlay_split(tree.nodes[index].polygon, normal, meshes, covers);
+    if (!children) {
+      make_leaf(index, covers);
       return;
     }
-    const PolygonSplit halves = split_across_longest_edge(tree.nodes[index].polygon, normal);
     const auto first = static_cast<std::int32_t>(tree.nodes.size());
     const int depth = tree.nodes[index].depth + 1;
     tree.nodes[index].first_child = first;
-    tree.nodes.push_back(UnionNode{halves.first, depth, -1, 0, {}});
-    tree.nodes.push_back(UnionNode{halves.second, depth, -1, 0, {}});
-    for (int side = 0; side < 2; ++side) {
-      std::vector<std::int64_t> child_nodes = nodes;
-      std::vector<bool> child_exact = exact;
-      for (std::size_t k = 0; k < meshes.size(); ++k) {
-        if (nodes[k] < 0 || !exact[k]) continue;
-        const auto& n = meshes[k]->node(static_cast<std::size_t>(nodes[k]));
-        if (n.first_child >= 0)
-          child_nodes[k] = n.first_child + side;
-        else
-          child_exact[k] = false;  // this tree stops here: interpolate on its leaf
-      }
-      fill(static_cast<std::size_t>(first + side), child_nodes, child_exact);
-    }
+    for (std::size_t side = 0; side < 2; ++side)
+      tree.nodes.push_back(UnionNode{std::move(children->polygons[side]), depth, -1, 0, {}});
+    for (std::size_t side = 0; side < 2; ++side)
+      fill(static_cast<std::size_t>(first) + side, std::move(children->covers[side]));
   }
 
-  void make_leaf(std::size_t index, const std::vector<std::int64_t>& nodes,
-                 const std::vector<bool>& exact) {
+  void make_leaf(std::size_t index, const std::vector<OverlayCover>& covers) {
     UnionNode& leaf = tree.nodes[index];
     const std::size_t nv = leaf.polygon.size();
     const auto nb = static_cast<std::size_t>(bands);
     leaf.values.assign(meshes.size() * nv * nb, 0.0);
     std::vector<double> out(nb);
     for (std::size_t k = 0; k < meshes.size(); ++k) {
-      if (nodes[k] < 0) continue;
-      const auto node = static_cast<std::size_t>(nodes[k]);
-      if (exact[k]) leaf.samples += meshes[k]->node(node).samples;
+      if (covers[k].node < 0) continue;
+      const auto node = static_cast<std::size_t>(covers[k].node);
+      if (covers[k].exact) leaf.samples += meshes[k]->node(node).samples;
       const double factor =
           flux_corrected ? static_cast<double>(meshes[k]->node(node).flux_correction) : 1.0;
       for (std::size_t v = 0; v < nv; ++v) {
@@ -87,12 +69,11 @@ UnionTree build_union_tree(const std::vector<Polygon>& pieces, const Vec3& norma
   for (const Polygon& p : pieces) tree.nodes.push_back(UnionNode{p, 0, -1, 0, {}});
   Builder builder{normal, meshes, bands, flux_corrected, tree};
   for (std::size_t r = 0; r < pieces.size(); ++r) {
-    std::vector<std::int64_t> nodes(meshes.size(), -1);
-    std::vector<bool> exact(meshes.size(), true);
+    std::vector<OverlayCover> covers(meshes.size());
     for (std::size_t k = 0; k < meshes.size(); ++k)
       if (meshes[k] != nullptr && r < meshes[k]->root_count())
-        nodes[k] = static_cast<std::int64_t>(r);
-    builder.fill(r, nodes, exact);
+        covers[k] = OverlayCover{static_cast<std::int64_t>(r), true};
+    builder.fill(r, std::move(covers));
   }
   return tree;
 }

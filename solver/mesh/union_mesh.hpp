@@ -1,6 +1,6 @@
 #pragma once
-// The union of the trees IM(·,R) of one surface. All trees split by the same geometric rule,
-// so the union is the set of nodes present in any tree; its leaves carry every mesh's
+// The union of the trees IM(·,R) of one surface: their overlay (tree_overlay.hpp), which is the
+// set of nodes present in any tree where they split alike. Its leaves carry every mesh's
 // illuminance interpolated from that mesh's own (possibly coarser) patch.
 #include <cstdint>
 #include <functional>

@@ -73,6 +73,9 @@ struct SolverSettings {
   double min_sample_distance = 0.10;
   double convergence = 0.01;
   int max_iterations = 10000;
+  // "on": the meshes of point luminaires and the sun also split along their shadow and
+  // penumbra lines (discontinuity meshing); "off": by the linear criterion only.
+  std::string discontinuity_meshing = "on";
   int threads = 0;  // 0 = all cores
   unsigned seed = 1;
 };

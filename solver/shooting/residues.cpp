@@ -43,9 +43,10 @@ ResidualFlux residual_flux_by_union(const InteractionMesh& im, const Interaction
   return out;
 }
 
-// IM and RM walked together, without building their union: both trees split by one rule, so
-// a union node is a node of the tree(s) that reach it, and where a tree stops its leaf is
-// interpolated at the deeper tree's vertices (what for_each_union_leaf gives, 20× faster).
+// IM and RM walked together, without building their union: where both trees split by one
+// rule (no discontinuity of their own), a union node is a node of the tree(s) that reach it, and
+// where a tree stops its leaf is interpolated at the deeper tree's vertices (what
+// for_each_union_leaf gives, 20× faster).
 struct PairWalk {
   std::array<const InteractionMesh*, 2> meshes;
   const std::vector<double>& rho;
@@ -53,10 +54,29 @@ struct PairWalk {
   ResidualFlux out;
   Polygon polygon;
   std::vector<double> values, band_values;
+  bool apart = false;  // the trees split some node differently: walk their overlay instead
+
+  bool split_alike(const std::array<std::size_t, 2>& node) const {
+    for (std::size_t side = 0; side < 2; ++side) {
+      const auto a = meshes[0]->node_vertex_ids(
+          static_cast<std::size_t>(meshes[0]->node(node[0]).first_child) + side);
+      const auto b = meshes[1]->node_vertex_ids(
+          static_cast<std::size_t>(meshes[1]->node(node[1]).first_child) + side);
+      if (a.size() != b.size()) return false;
+      for (std::size_t v = 0; v < a.size(); ++v)
+        if (meshes[0]->vertex_position(a[v]) != meshes[1]->vertex_position(b[v])) return false;
+    }
+    return true;
+  }
 
   void visit(std::array<std::size_t, 2> node, std::array<bool, 2> exact) {
+    if (apart) return;
     std::array<bool, 2> split{};
     for (int k = 0; k < 2; ++k) split[k] = exact[k] && meshes[k]->node(node[k]).first_child >= 0;
+    if (split[0] && split[1] && !split_alike(node)) {
+      apart = true;
+      return;
+    }
     if (split[0] || split[1]) {
       for (std::size_t side = 0; side < 2; ++side) {
         std::array<std::size_t, 2> child = node;
@@ -127,7 +147,7 @@ ResidualFlux residual_flux(const InteractionMesh* im, const InteractionMesh* rm,
   PairWalk walk{{im, rm}, receiver.reflectance, weights, {}, {}, {}, {}};
   for (std::size_t root = 0; root < im->root_count(); ++root)
     walk.visit({root, root}, {true, true});
-  return walk.out;
+  return walk.apart ? residual_flux_by_union(*im, *rm, receiver, weights) : walk.out;
 }
 
 namespace {

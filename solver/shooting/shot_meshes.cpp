@@ -8,6 +8,7 @@
 #include "solver/shooting/covered_points.hpp"
 #include "solver/shooting/escape_estimate.hpp"
 #include "solver/shooting/residues.hpp"
+#include "solver/shooting/sharp_shadows.hpp"
 
 namespace imrad {
 namespace {
@@ -28,6 +29,10 @@ std::vector<ReceiverOutcome> build_meshes(ImState& state, const EmitterSet& sour
   if (std::any_of(sources.surfaces.begin(), sources.surfaces.end(),
                   [](const auto& tree) { return tree->luminous; }))
     shared_refinement.fine_levels = RefinementSettings::kAreaSourceFineLevels;
+  // A point luminaire's and the sun's meshes also split along their shadow lines; not the
+  // light through an object alone (a correction, summed onto a mesh that has them).
+  const SharpShadows sharp =
+      through ? SharpShadows({}, state.prepared()) : SharpShadows(sources, state.prepared());
   std::vector<ReceiverOutcome> outcomes(receivers.size());
   tbb::parallel_for(std::size_t{0}, receivers.size(), [&](std::size_t i) {
     const ReceiverSurface& r = receivers[i];
@@ -49,20 +54,22 @@ std::vector<ReceiverOutcome> build_meshes(ImState& state, const EmitterSet& sour
                                      2.0 * state.prepared().coplanar_tolerance_m());
     PointIlluminance& lit = r.covered_by.empty() ? static_cast<PointIlluminance&>(source)
                                                  : static_cast<PointIlluminance&>(covered);
+    const DiscontinuityLines lines = sharp.lines_on(r);
     const InteractionMesh* old = rebuild ? state.mesh(rebuild->layer, r.surface_id) : nullptr;
     if (old != nullptr && rebuild->unchanged) {
       const std::function<bool(const Polygon&)> unchanged = [&](const Polygon& p) {
         return rebuild->unchanged(i, p);
       };
       out.mesh = std::make_unique<InteractionMesh>(rebuild_interaction_mesh(
-          *old, r.pieces, r.normal, lit, refinement, out.build, unchanged));
+          *old, r.pieces, r.normal, lit, refinement, out.build, unchanged, &lines));
     } else {
       out.mesh = std::make_unique<InteractionMesh>(
-          build_interaction_mesh(r.pieces, r.normal, lit, refinement, out.build));
+          build_interaction_mesh(r.pieces, r.normal, lit, refinement, out.build, &lines));
     }
     out.rays = source.shadow_rays();
   });
   Stats& stats = state.stats();
+  stats.rays_cast += sharp.rays_cast();
   for (const ReceiverOutcome& out : outcomes) {
     stats.skipped.culled_pairs += out.cull.culled_pairs;
     stats.skipped.receivers_facing_away += out.cull.facing_away;

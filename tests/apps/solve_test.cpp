@@ -63,36 +63,48 @@ TEST(Solve, OccluderSceneWritesReadableResults) {
     EXPECT_NE(floor->GetCellData()->GetArray(a), nullptr) << a;
   EXPECT_NE(result->GetFieldData()->GetAbstractArray("layer_names"), nullptr);
 
-  // Points inside the umbra (|x|,|y| < 0.9) are dark; points well outside are lit, and
-  // E_total = E_bulb (one source). L = ρ E / π with ρ = 0.5.
+  // The shadow of the 1 m plate at height 1 under the bulb at height 2 is the square
+  // |x|, |y| < 1, and the floor's mesh is split along its edges: every cell lies on one side,
+  // with one-sided values at its corners. Cells inside are dark at every corner; outside,
+  // E_total = E_bulb (one source) = 2000 / d³, and L = ρ E / π with ρ = 0.5.
   vtkDataArray* e = floor->GetPointData()->GetArray("E_bulb");
   vtkDataArray* total = floor->GetPointData()->GetArray("E_total");
   vtkDataArray* lum = floor->GetPointData()->GetArray("L_cd_m2");
   int dark = 0, lit = 0;
-  for (vtkIdType i = 0; i < floor->GetNumberOfPoints(); ++i) {
-    double p[3];
-    floor->GetPoint(i, p);
-    const double v = e->GetTuple1(i);
-    EXPECT_NEAR(total->GetTuple1(i), v, 1e-9 * (1 + v));
-    EXPECT_NEAR(lum->GetTuple1(i), 0.5 * v / M_PI, 1e-6 * (1 + v));
-    if (std::abs(p[0]) < 0.9 && std::abs(p[1]) < 0.9) {
-      EXPECT_EQ(v, 0.0) << p[0] << "," << p[1];
-      ++dark;
-    } else if (std::abs(p[0]) > 1.1 || std::abs(p[1]) > 1.1) {
+  for (vtkIdType c = 0; c < floor->GetNumberOfCells(); ++c) {
+    vtkIdList* ids = floor->GetCell(c)->GetPointIds();
+    double centre[2] = {0.0, 0.0};
+    for (vtkIdType k = 0; k < ids->GetNumberOfIds(); ++k) {
+      double p[3];
+      floor->GetPoint(ids->GetId(k), p);
+      centre[0] += p[0] / static_cast<double>(ids->GetNumberOfIds());
+      centre[1] += p[1] / static_cast<double>(ids->GetNumberOfIds());
+    }
+    const bool umbra = std::abs(centre[0]) < 1.0 && std::abs(centre[1]) < 1.0;
+    for (vtkIdType k = 0; k < ids->GetNumberOfIds(); ++k) {
+      const vtkIdType i = ids->GetId(k);
+      double p[3];
+      floor->GetPoint(i, p);
+      const double v = e->GetTuple1(i);
+      EXPECT_NEAR(total->GetTuple1(i), v, 1e-9 * (1 + v));
+      EXPECT_NEAR(lum->GetTuple1(i), 0.5 * v / M_PI, 1e-6 * (1 + v));
+      if (umbra) {
+        EXPECT_EQ(v, 0.0) << p[0] << "," << p[1];
+        ++dark;
+        continue;
+      }
       const double d2 = p[0] * p[0] + p[1] * p[1] + 4.0;
-      // Vertex values are computed a few tens of µm inside their patch (the limit from the
-      // inside) and stored as float: 1e-4 relative.
-      EXPECT_NEAR(v, 1000.0 * 2.0 / std::pow(d2, 1.5), 1e-4 * v);
+      // Corners are computed a few tens of µm inside their cell (the limit from the inside),
+      // those on the shadow's edge a few hundred, and stored as float: 1e-4 and 1e-3 relative.
+      const bool on_edge =
+          std::abs(std::abs(p[0]) - 1.0) < 1e-6 || std::abs(std::abs(p[1]) - 1.0) < 1e-6;
+      EXPECT_NEAR(v, 1000.0 * 2.0 / std::pow(d2, 1.5), (on_edge ? 1e-3 : 1e-4) * v)
+          << p[0] << "," << p[1];
       ++lit;
     }
   }
   EXPECT_GT(dark, 0);
   EXPECT_GT(lit, 0);
-
-  // The mesh is refined along the shadow edge: the deepest cells touch |x| = 1 or |y| = 1.
-  vtkDataArray* depth = floor->GetCellData()->GetArray("depth");
-  double max_depth = depth->GetRange()[1];
-  EXPECT_GE(max_depth, 6);
 
   auto meshes = read_vtm(out / "interaction_meshes.vtm");
   ASSERT_NE(meshes, nullptr);

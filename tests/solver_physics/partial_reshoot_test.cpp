@@ -31,6 +31,10 @@ Scene room_with_table() {
       testing::make_surface(7, testing::rect_z(1.5, 1.0, 2.5, 2.0, 0.749, false), table, 1));
   testing::add_isotropic(scene, Vec3(2.0, 1.5, 2.5), 300.0, "lamp");
   scene.solver.convergence = 2e-3;
+  // The difference a change makes is gathered on the bintree alone: the light the object cuts
+  // does not follow its shadow lines, so it is compared with recomputing every patch on the
+  // same meshing (with discontinuity meshing the meshes differ by the table's sharp shadow).
+  scene.solver.discontinuity_meshing = "off";
   return scene;
 }
 

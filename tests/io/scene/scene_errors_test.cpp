@@ -53,7 +53,7 @@ TEST(SceneErrors, UnknownKeyListsTheKnownOnes) {
       scene_error(dir, R"({"solver": {"relative_eror": 0.1}})"),
       "scene.json: /solver/relative_eror: unknown key (expected one of: method, hr_criterion, "
       "relative_error, max_samples_per_patch, min_sample_distance, convergence, "
-      "max_iterations, threads, seed)");
+      "max_iterations, discontinuity_meshing, threads, seed)");
   expect_one_line_with(scene_error(dir, R"({"nmae": "x"})"),
                        {"scene.json: /nmae: unknown key (expected one of: name, spectrum"});
 }
