@@ -59,9 +59,8 @@ std::vector<LineChord> crossing_chords(const Polygon& polygon, const Vec3& norma
     }
     if (above >= min_width_m && -below >= min_width_m) out.push_back(chord);
   }
-  std::stable_sort(out.begin(), out.end(), [](const LineChord& x, const LineChord& y) {
-    return x.length_m > y.length_m;
-  });
+  std::stable_sort(out.begin(), out.end(),
+                   [](const LineChord& x, const LineChord& y) { return x.length_m > y.length_m; });
   return out;
 }
 

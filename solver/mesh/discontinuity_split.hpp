@@ -12,9 +12,9 @@
 namespace imrad {
 
 struct LineChord {
-  std::uint32_t line = 0;     // index into the receiver's lines
-  Vec3 a, b;                  // the part of the line's segment inside the patch
-  Vec3 cut_normal;            // unit, in the plane, across the line
+  std::uint32_t line = 0;  // index into the receiver's lines
+  Vec3 a, b;               // the part of the line's segment inside the patch
+  Vec3 cut_normal;         // unit, in the plane, across the line
   double length_m = 0.0;
 };
 

@@ -47,11 +47,13 @@ class OverlaySummer {
   }
 
   void fill(std::int32_t index, const Polygon& polygon, std::vector<OverlayCover> covers) {
-    std::optional<OverlayChildren> children = overlay_split(polygon, out_.normal(), meshes_, covers);
+    std::optional<OverlayChildren> children =
+        overlay_split(polygon, out_.normal(), meshes_, covers);
     std::uint16_t samples = 0;
     for (std::size_t k = 0; k < 2; ++k)
       if (covers[k].exact)
-        samples = std::max(samples, meshes_[k]->node(static_cast<std::size_t>(covers[k].node)).samples);
+        samples =
+            std::max(samples, meshes_[k]->node(static_cast<std::size_t>(covers[k].node)).samples);
     out_.set_samples(index, samples);
     if (!children) {
       set_flux_correction(index, polygon, covers);

@@ -170,17 +170,25 @@ void EmitterIlluminance::gather_surface(const EmitterSurfaceTree& tree, const Ve
     const bool small = relative_size < gather_.far_ratio;
     const bool uniform = uniform_enough(node.max_exitance_lm_m2 - node.min_exitance_lm_m2,
                                         relative_size, node.abs_exitance_lm_m2);
-    // A small node of a reflecting surface: visibility from one ray to its centroid. Its
-    // light is its mean exitance times its form factor when the exitance is uniform enough;
-    // otherwise the sum over its uniform parts (form factors only, no more rays), so that
-    // where the bright part is also the nearest it is weighted as such.
-    if (small && !tree.luminous && !uniform) {
+    // A small node of a reflecting surface: visibility from rays to its centroid and, when it
+    // is large enough to be partly hidden (a thin occluder seen edge-on), to its corners.
+    // Where they disagree the node is split; a leaf takes the clear fraction. Its light is its
+    // mean exitance times its form factor when the exitance is uniform enough; otherwise the
+    // sum over its uniform parts (form factors only, no more rays), so that where the bright
+    // part is also the nearest it is weighted as such.
+    double clear = 1.0;
+    if (small && !tree.luminous) {
       if (point_polygon_form_factor(point, normal_, node.polygon) <= 0.0) continue;
-      const ShadowRay ray{point, to_node / distance, visibility_.ray_epsilon_m,
-                          distance - visibility_.ray_epsilon_m};
-      ++shadow_rays_;
-      if (rays_.occluded(ray)) continue;
-      add_unoccluded_parts(tree, node, point, out);
+      clear = clear_fraction(node, point, relative_size);
+      if (clear <= 0.0) continue;
+      if (clear < 1.0 && node.first_child >= 0) {
+        stack_.push_back(node.first_child);
+        stack_.push_back(node.first_child + 1);
+        continue;
+      }
+    }
+    if (small && !tree.luminous && !uniform) {
+      add_unoccluded_parts(tree, node, point, out, clear);
       continue;
     }
     const bool far = small && uniform;
@@ -194,13 +202,9 @@ void EmitterIlluminance::gather_surface(const EmitterSurfaceTree& tree, const Ve
     }
     double ff = 0.0;
     if (one_ray) {
-      // Exact unoccluded form factor of the node, visibility from one ray to its centroid.
-      ff = point_polygon_form_factor(point, normal_, node.polygon);
+      // Exact unoccluded form factor of the node times its clear fraction.
+      ff = clear * point_polygon_form_factor(point, normal_, node.polygon);
       if (ff <= 0.0) continue;
-      const ShadowRay ray{point, to_node / distance, visibility_.ray_epsilon_m,
-                          distance - visibility_.ray_epsilon_m};
-      ++shadow_rays_;
-      if (rays_.occluded(ray)) continue;
     } else if (tree.luminous || node.vertex_exitance_bands.empty()) {
       if (through_rays_ == nullptr) {
         ff = visible_form_factor(point, normal_, node.polygon, tree.normal, rays_, visibility_,
@@ -231,9 +235,32 @@ bool EmitterIlluminance::uniform_enough(double spread_lm_m2, double relative_siz
   return spread_lm_m2 * relative_size * relative_size <= gather_.uniformity * abs_exitance_lm_m2;
 }
 
+double EmitterIlluminance::clear_fraction(const EmitterTreeNode& node, const Vec3& point,
+                                          double relative_size) {
+  std::array<ShadowRay, 1 + kMaxProbedCorners> rays;
+  std::size_t count = 0;
+  const auto ray_to = [&](const Vec3& target) {
+    const Vec3 d = target - point;
+    const double length = d.norm();
+    rays[count++] =
+        ShadowRay{point, d / length, visibility_.ray_epsilon_m, length - visibility_.ray_epsilon_m};
+  };
+  ray_to(node.centroid);
+  if (relative_size >= kProbedRelativeSize)
+    for (const Vec3& corner : node.polygon)
+      if (count < rays.size()) ray_to(corner + 0.02 * (node.centroid - corner));
+  std::array<std::uint8_t, 1 + kMaxProbedCorners> blocked{};
+  rays_.occluded(std::span<const ShadowRay>(rays.data(), count),
+                 std::span<std::uint8_t>(blocked.data(), count));
+  shadow_rays_ += count;
+  std::size_t clear = 0;
+  for (std::size_t k = 0; k < count; ++k) clear += blocked[k] == 0 ? 1 : 0;
+  return static_cast<double>(clear) / static_cast<double>(count);
+}
+
 void EmitterIlluminance::add_unoccluded_parts(const EmitterSurfaceTree& tree,
                                               const EmitterTreeNode& top, const Vec3& point,
-                                              std::span<double> out) {
+                                              std::span<double> out, double clear) {
   const auto nb = static_cast<std::size_t>(bands_);
   parts_.clear();
   parts_.push_back(&top);
@@ -250,10 +277,10 @@ void EmitterIlluminance::add_unoccluded_parts(const EmitterSurfaceTree& tree,
       continue;
     }
     if (!uniform && !node.vertex_exitance_bands.empty()) {
-      add_unoccluded_leaf(tree, node, point, out);
+      add_unoccluded_leaf(tree, node, point, out, clear);
       continue;
     }
-    const double ff = point_polygon_form_factor(point, normal_, node.polygon);
+    const double ff = clear * point_polygon_form_factor(point, normal_, node.polygon);
     if (ff <= 0.0) continue;
     for (std::size_t b = 0; b < nb; ++b) out[b] += node.exitance_bands[b] * ff;
   }
@@ -261,7 +288,7 @@ void EmitterIlluminance::add_unoccluded_parts(const EmitterSurfaceTree& tree,
 
 void EmitterIlluminance::add_unoccluded_leaf(const EmitterSurfaceTree& tree,
                                              const EmitterTreeNode& leaf, const Vec3& point,
-                                             std::span<double> out) {
+                                             std::span<double> out, double clear) {
   // The exitance is linear over the leaf: split until each piece is uniform enough, each at
   // the exitance interpolated at its centroid.
   const std::size_t nv = leaf.polygon.size();
@@ -282,7 +309,7 @@ void EmitterIlluminance::add_unoccluded_leaf(const EmitterSurfaceTree& tree,
       pieces.emplace_back(std::move(halves.second), depth + 1);
       continue;
     }
-    const double ff = point_polygon_form_factor(point, normal_, polygon);
+    const double ff = clear * point_polygon_form_factor(point, normal_, polygon);
     if (ff <= 0.0) continue;
     add_interpolated_exitance(tree, leaf, c, ff, weights, out);
   }

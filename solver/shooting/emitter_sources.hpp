@@ -110,10 +110,17 @@ class EmitterIlluminance final : public PointIlluminance {
   bool uniform_enough(double spread_lm_m2, double relative_size, double abs_exitance_lm_m2) const;
   // Σ M F over the parts of `top` (a node seen through one ray) whose exitance is uniform
   // enough: form factors only.
+  // Nodes at least this large for their distance are partly hidden often enough (a thin
+  // occluder seen edge-on, a table under a wall's view of a sun patch) that one ray to the
+  // centroid would take them whole or not at all: their corners are probed too.
+  static constexpr double kProbedRelativeSize = 0.1;
+  static constexpr std::size_t kMaxProbedCorners = 8;
+  // The fraction of probe rays from the point to a far node that nothing blocks.
+  double clear_fraction(const EmitterTreeNode& node, const Vec3& point, double relative_size);
   void add_unoccluded_parts(const EmitterSurfaceTree& tree, const EmitterTreeNode& top,
-                            const Vec3& point, std::span<double> out);
+                            const Vec3& point, std::span<double> out, double clear);
   void add_unoccluded_leaf(const EmitterSurfaceTree& tree, const EmitterTreeNode& leaf,
-                           const Vec3& point, std::span<double> out);
+                           const Vec3& point, std::span<double> out, double clear);
 
   int bands_;
   Vec3 normal_;

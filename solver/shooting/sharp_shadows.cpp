@@ -26,7 +26,7 @@ struct EdgeKey {
 };
 struct EdgeKeyHash {
   std::size_t operator()(const EdgeKey& k) const {
-    return VertexKeyHash{}(k.p) * 31u ^ VertexKeyHash{}(k.q);
+    return VertexKeyHash{}(k.p) * 31u ^ VertexKeyHash {}(k.q);
   }
 };
 
@@ -189,7 +189,8 @@ DiscontinuityLines SharpShadows::lines_on(const ReceiverSurface& receiver) const
       Vec3 a = e.a, b = e.b;
       if (!clip_heights(plane, a, b, plane_tolerance_m_, source_height * (1.0 - 1e-4))) continue;
       const auto project = [&](const Vec3& x) {
-        return Vec3(s.position + (x - s.position) * source_height / (source_height - plane.height(x)));
+        return Vec3(s.position +
+                    (x - s.position) * source_height / (source_height - plane.height(x)));
       };
       add_line(plane, project(a), project(b), true, out);
     }
