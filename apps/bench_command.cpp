@@ -122,6 +122,7 @@ int run_bench(const BenchArgs& args) {
   const Scene scene = load_scene(args.scene);
   SolverSettings base_settings = scene.solver;
   if (args.threads) base_settings.threads = *args.threads;
+  if (args.discontinuity_meshing) base_settings.discontinuity_meshing = *args.discontinuity_meshing;
   const std::vector<double> thresholds = parse_list(args.thresholds, "--thresholds");
   if (args.convergence)  // checked before the reference is traced
     for (const double f : parse_factors(args.factors, "--factors"))

@@ -87,6 +87,7 @@ struct BenchArgs {
   std::optional<int> samples;  // reference paths per point in the first round
   int surface_points = 300;
   std::optional<int> threads;
+  std::optional<std::string> discontinuity_meshing;  // "on" | "off": the scene's setting
   bool table = false;        // the Results table for every threshold, not only the scene's
   bool convergence = false;  // the convergence study instead of the sweep
   std::string factors = "4,2,1,0.5,0.25";  // of the scene's settings, for the study

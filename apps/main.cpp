@@ -234,6 +234,10 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(1, 1000000));
   bench_cmd->add_option("--threads", bench.threads, "worker threads, 0 = all cores")
       ->check(CLI::NonNegativeNumber);
+  bench_cmd
+      ->add_option("--discontinuity-meshing", bench.discontinuity_meshing,
+                   "on (default: the scene's) or off: IM's meshes split along sharp shadows")
+      ->check(CLI::IsMember({"on", "off"}));
   bench_cmd->add_flag("--table", bench.table, "print the Results table for every threshold");
   bench_cmd->add_flag("--convergence", bench.convergence,
                       "convergence study: relative_error, min_sample_distance and convergence "

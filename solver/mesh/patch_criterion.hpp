@@ -74,8 +74,9 @@ class PatchCriterion {
     counters_.sample_points += points.size();
     mesh_.add_sample_points(points.size());
     for (std::size_t k = 0; k < points.size(); ++k)
-      samples.push_back(PatchSample{points[k], photometric(std::span<const double>(
-                                              values.data() + k * static_cast<std::size_t>(bands_),
+      samples.push_back(PatchSample{
+          points[k],
+          photometric(std::span<const double>(values.data() + k * static_cast<std::size_t>(bands_),
                                               static_cast<std::size_t>(bands_)))});
   }
 

@@ -93,8 +93,9 @@ TEST(SharpLight, APlateCastsItsFourEdgesOnTheFloorAndNoneOnItself) {
   // Off: no lines at all.
   const Scene off = plate_under_bulb("off");
   ImState off_state(off, off.solver);
-  EXPECT_TRUE(SharpShadows(off_state.emitter_set(off.find_layer("bulb"), true), off_state.prepared())
-                  .empty());
+  EXPECT_TRUE(
+      SharpShadows(off_state.emitter_set(off.find_layer("bulb"), true), off_state.prepared())
+          .empty());
 }
 
 TEST(SharpLight, APointSourceShadowEdgeIsSharpOnTheSurface) {
@@ -102,11 +103,12 @@ TEST(SharpLight, APointSourceShadowEdgeIsSharpOnTheSurface) {
   // is the closed form to the interpolation of 1/d³ over a patch (1% allowed; measured below
   // 0.5%). Without, the bintree stops at 10 cm and interpolates across the jump.
   const std::vector<Vec3> points = across_the_plate_shadow();
-  const double on = worst_relative_error(points, surface_values(plate_under_bulb("on"), points, "E_bulb"),
-                                         bulb_lux, bulb_unshadowed, "on");
-  const double off = worst_relative_error(
-      points, surface_values(plate_under_bulb("off"), points, "E_bulb"), bulb_lux,
-      bulb_unshadowed, "off");
+  const double on =
+      worst_relative_error(points, surface_values(plate_under_bulb("on"), points, "E_bulb"),
+                           bulb_lux, bulb_unshadowed, "on");
+  const double off =
+      worst_relative_error(points, surface_values(plate_under_bulb("off"), points, "E_bulb"),
+                           bulb_lux, bulb_unshadowed, "off");
   EXPECT_LT(on, 0.01);
   EXPECT_GT(off, 0.1);
 }
@@ -180,8 +182,8 @@ TEST(SharpLight, TheSunPatchEdgeFollowsThePenumbraOfTheDisc) {
     double worst = 0.0;
     for (std::size_t i = 0; i < points.size(); ++i) {
       const double exact = sun_lux_at(points[i].x() - edge_x);
-      std::cout << "[ measured ] " << mode << " u " << points[i].x() - edge_x << ": "
-                << values[i] << " lx, exact " << exact << "\n";
+      std::cout << "[ measured ] " << mode << " u " << points[i].x() - edge_x << ": " << values[i]
+                << " lx, exact " << exact << "\n";
       worst = std::max(worst, std::abs(values[i] - exact) / (kDirectNormalLux * s.z()));
     }
     return worst;

@@ -75,8 +75,7 @@ TEST(DiscontinuityMesh, ALineWhereTheLightIsSmoothIsNotUsed) {
 
 TEST(DiscontinuityMesh, AShortShadowLineSplitsOnlyWhereTheStepIs) {
   // A step along x = kEdgeX for y < 0.5 only (a shadow's corner inside the patch).
-  FunctionSource corner(
-      [](const Vec3& p) { return p.x() > kEdgeX || p.y() > 0.5 ? 500.0 : 50.0; });
+  FunctionSource corner([](const Vec3& p) { return p.x() > kEdgeX || p.y() > 0.5 ? 500.0 : 50.0; });
   RefinementSettings settings;
   MeshBuildCounters counters;
   const DiscontinuityLines lines = {
@@ -95,8 +94,7 @@ TEST(DiscontinuityMesh, TheUnionOfTreesSplitApartCarriesEachMeshExactly) {
   RefinementSettings settings;
   MeshBuildCounters counters;
   const DiscontinuityLines along_x = edge_line(true);
-  const DiscontinuityLines along_y = {
-      DiscontinuityLine{Vec3(-1, 0.31, 0), Vec3(3, 0.31, 0), true}};
+  const DiscontinuityLines along_y = {DiscontinuityLine{Vec3(-1, 0.31, 0), Vec3(3, 0.31, 0), true}};
   const InteractionMesh a =
       build_interaction_mesh(kFloor, Vec3::UnitZ(), step, settings, counters, &along_x);
   const InteractionMesh b =
@@ -151,8 +149,8 @@ TEST(DiscontinuityMesh, ARebuildKeepsNothingWhereTheLinesMoved) {
 
 TEST(DiscontinuityMesh, ChordsAreTheSegmentsInsideThePatch) {
   const DiscontinuityLines lines = {
-      DiscontinuityLine{Vec3(0.5, -1, 0), Vec3(0.5, 0.5, 0), true},   // ends inside
-      DiscontinuityLine{Vec3(3, 0, 0), Vec3(4, 1, 0), true},          // outside
+      DiscontinuityLine{Vec3(0.5, -1, 0), Vec3(0.5, 0.5, 0), true},    // ends inside
+      DiscontinuityLine{Vec3(3, 0, 0), Vec3(4, 1, 0), true},           // outside
       DiscontinuityLine{Vec3(1e-6, -1, 0), Vec3(1e-6, 2, 0), false}};  // too near a side
   const std::vector<std::uint32_t> all = {0, 1, 2};
   const auto chords = crossing_chords(kFloor[0], Vec3::UnitZ(), lines, all, 1e-4);
@@ -169,7 +167,7 @@ TEST(DiscontinuityMesh, SplitAlongALineRefusesSlivers) {
   const Polygon square = testing::rect_z(0, 0, 1, 1, 0, true);
   const auto cut = split_along_line(square, Vec3(0.3, 0, 0), Vec3(1, 0, 0), 1e-4);
   ASSERT_TRUE(cut.has_value());
-  EXPECT_NEAR(polygon_area(cut->first), 0.7, 1e-12);   // the side the normal faces
+  EXPECT_NEAR(polygon_area(cut->first), 0.7, 1e-12);  // the side the normal faces
   EXPECT_NEAR(polygon_area(cut->second), 0.3, 1e-12);
   EXPECT_FALSE(split_along_line(square, Vec3(0.99995, 0, 0), Vec3(1, 0, 0), 1e-4).has_value());
   EXPECT_FALSE(split_along_line(square, Vec3(2, 0, 0), Vec3(1, 0, 0), 1e-4).has_value());
