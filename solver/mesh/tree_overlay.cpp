@@ -18,8 +18,10 @@ bool same_polygon(const Polygon& a, const Polygon& b) {
   return true;
 }
 
-bool has_children(const InteractionMesh& mesh, std::int64_t node) {
-  return node >= 0 && mesh.node(static_cast<std::size_t>(node)).first_child >= 0;
+// `mesh` null: no tree here (a layer that sent nothing to this surface).
+bool has_children(const InteractionMesh* mesh, std::int64_t node) {
+  return mesh != nullptr && node >= 0 &&
+         mesh->node(static_cast<std::size_t>(node)).first_child >= 0;
 }
 
 // The line a node's children were cut along: a point on it and the unit normal facing the
@@ -75,7 +77,7 @@ OverlayChildren follow_exact_split(const Polygon& polygon, const Vec3& normal,
   for (std::size_t k = 0; k < meshes.size(); ++k) {
     const OverlayCover& c = covers[k];
     if (c.node < 0) continue;
-    const bool splits = c.exact && has_children(*meshes[k], c.node);
+    const bool splits = c.exact && has_children(meshes[k], c.node);
     const auto kf = splits ? static_cast<std::size_t>(
                                  meshes[k]->node(static_cast<std::size_t>(c.node)).first_child)
                            : 0;
@@ -95,12 +97,12 @@ std::optional<OverlayChildren> overlay_split(const Polygon& polygon, const Vec3&
                                              const std::vector<const InteractionMesh*>& meshes,
                                              std::vector<OverlayCover>& covers) {
   for (std::size_t k = 0; k < meshes.size(); ++k)
-    if (covers[k].exact && has_children(*meshes[k], covers[k].node))
+    if (covers[k].exact && has_children(meshes[k], covers[k].node))
       return follow_exact_split(polygon, normal, meshes, covers, k);
   const double tolerance = 1e-9 * polygon_diameter(polygon);
   for (std::size_t k = 0; k < meshes.size(); ++k) {
     // A coarser node of tree k contains the polygon: find which of its children do.
-    while (has_children(*meshes[k], covers[k].node)) {
+    while (has_children(meshes[k], covers[k].node)) {
       const InteractionMesh& m = *meshes[k];
       const auto node = static_cast<std::size_t>(covers[k].node);
       const auto first = static_cast<std::size_t>(m.node(node).first_child);
