@@ -101,7 +101,7 @@ int run_check(const std::string& scene_path);
 struct RenderArgs {
   std::string input, out_exr;  // OUTDIR, FILE.vtm or FILE.pvd; the .exr to write
   std::optional<std::string> false_colour, array, range;  // range: "LO,HI"
-  bool log_scale = false;
+  bool log_scale = false, linear_scale = false;           // neither: log above 100:1
   bool cull_back_faces = true;  // --no-cull-back-faces: rays stop at back faces (black)
   bool quiet = false;
   std::string size = "1600x1000";  // WxH in pixels

@@ -259,7 +259,10 @@ int main(int argc, char** argv) {
   view_cmd->add_option("--array", view.array, "colour by this array (default E_total)");
   view_cmd->add_option("--layer", view.layer, "colour by E_<layer>; its mesh for --wireframe");
   view_cmd->add_flag("--wireframe", view.wireframe, "draw the interaction mesh / cell edges");
-  view_cmd->add_flag("--log", view.log_scale, "logarithmic colour scale");
+  view_cmd->add_flag(
+      "--log", view.log_scale,
+      "logarithmic colour scale (default when the top is over 10x the median lit value)");
+  view_cmd->add_flag("--linear", view.linear_scale, "linear colour scale")->excludes("--log");
   view_cmd->add_option("--screenshot", view.screenshot, "render off screen to this PNG");
   view_cmd->add_option("--size", view.size, "PNG size WxH (default 1600x1000)");
   view_cmd->add_option("--camera", view.camera,
@@ -280,7 +283,11 @@ int main(int argc, char** argv) {
   render_cmd->add_option("--array", render.array, "L_cd_m2 (default), E_total, E_<layer>, ...");
   render_cmd->add_option("--false-colour,--false-color", render.false_colour,
                          "also write this PNG in false colours with a scalar bar");
-  render_cmd->add_flag("--log", render.log_scale, "logarithmic false-colour scale");
+  render_cmd->add_flag(
+      "--log", render.log_scale,
+      "logarithmic false-colour scale (default when the top is over 10x the median lit value)");
+  render_cmd->add_flag("--linear", render.linear_scale, "linear false-colour scale")
+      ->excludes("--log");
   render_cmd->add_option("--range", render.range, "false-colour range LO,HI");
   render_cmd->add_flag("--cull-back-faces,!--no-cull-back-faces", render.cull_back_faces,
                        "rays pass through back faces, as the viewer culls them (default); "

@@ -50,7 +50,7 @@ int run_render(const RenderArgs& args) {
     }
   }
   options.array = args.array;
-  options.log_scale = args.log_scale;
+  if (args.log_scale || args.linear_scale) options.log_scale = args.log_scale;
   if (args.range) options.range = parse_range(*args.range);
   options.cull_back_faces = args.cull_back_faces;
   parse_size_option(args.size, options.width, options.height);

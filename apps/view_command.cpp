@@ -55,7 +55,7 @@ ViewOptions view_options(const ViewArgs& args, const std::filesystem::path& inpu
   options.array = args.array;
   options.layer = args.layer;
   options.wireframe = args.wireframe;
-  options.log_scale = args.log_scale;
+  if (args.log_scale || args.linear_scale) options.log_scale = args.log_scale;
   if (args.screenshot) options.screenshot = *args.screenshot;
   parse_size_option(args.size, options.width, options.height);
   options.camera = parse_camera_spec(args.camera);

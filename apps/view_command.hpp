@@ -9,7 +9,7 @@ struct ViewArgs {
   std::string input;  // OUTDIR, FILE.vtm, FILE.pvd or SCENE.json
   std::optional<std::string> array, layer;
   bool wireframe = false;
-  bool log_scale = false;
+  bool log_scale = false, linear_scale = false;  // neither: log above 100:1
   std::optional<std::string> screenshot;
   std::string size = "1600x1000";  // WxH in pixels
   std::string camera = "fit";      // fit|top|front|iso|pos=x,y,z:target=x,y,z[:up=..][:fov=..]

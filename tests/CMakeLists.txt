@@ -128,11 +128,10 @@ if(IMRAD_WITH_VTK AND IMRAD_WITH_APPS)
       add_test(NAME ParaView.OpenInParaViewScriptLog
                COMMAND ${IMRAD_PVPYTHON}
                        ${CMAKE_CURRENT_BINARY_DIR}/paraview_check_changes/out/open_in_paraview.py
-                       --array E_sun
                        --screenshot ${CMAKE_CURRENT_BINARY_DIR}/paraview_check_changes/open.png)
       set_tests_properties(ParaView.OpenInParaViewScriptLog PROPERTIES LABELS paraview
                            TIMEOUT 600 FIXTURES_REQUIRED paraview_changes_output
-                           PASS_REGULAR_EXPRESSION "E_sun \\(lux\\), log scale")
+                           PASS_REGULAR_EXPRESSION "E_total \\(lux\\), log scale")
     endif()
   endif()
 

@@ -9,6 +9,7 @@
 
 #include "io/input_error.hpp"
 #include "viz/base/array_choice.hpp"
+#include "viz/base/colour_map.hpp"
 #include "viz/base/live_session.hpp"
 #include "viz/internal/display_check.hpp"
 #include "viz/internal/live_controls.hpp"
@@ -63,7 +64,7 @@ int run_live_viewer(const ViewOptions& options, std::unique_ptr<ImState> state,
   const std::string name = options.input.string();
   viz::SceneSettings settings;
   settings.color = choose_color_array(file->catalog, options.array, options.layer, name);
-  settings.log_scale = options.log_scale;
+  settings.log_scale = options.log_scale.value_or(log_scale_suits(file->stats(settings.color)));
   settings.wireframe = options.wireframe;
 
   if (const std::optional<std::string> problem = viz::rendering_unavailable()) {

@@ -6,6 +6,7 @@
 
 #include "io/input_error.hpp"
 #include "viz/base/array_choice.hpp"
+#include "viz/base/colour_map.hpp"
 #include "viz/base/view_source.hpp"
 #include "viz/internal/display_check.hpp"
 #include "viz/internal/multiblock_file.hpp"
@@ -68,7 +69,7 @@ int run_viewer(const ViewOptions& options) {
   const std::string file = source.result_vtm.string();
   viz::SceneSettings settings;
   settings.color = choose_color_array(result.catalog, options.array, options.layer, file);
-  settings.log_scale = options.log_scale;
+  settings.log_scale = options.log_scale.value_or(log_scale_suits(result.stats(settings.color)));
   settings.wireframe = options.wireframe;
 
   std::optional<viz::MultiblockFile> interaction;

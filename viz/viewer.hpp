@@ -15,7 +15,7 @@ struct ViewOptions {
   std::optional<std::string> array;  // default E_<layer> with --layer, else E_total
   std::optional<std::string> layer;  // colour by E_<layer>; its interaction mesh for lines
   bool wireframe = false;            // draw the mesh lines (interaction mesh of layer, or cells)
-  bool log_scale = false;
+  std::optional<bool> log_scale;     // none: log when the values span over 100:1
   std::optional<std::filesystem::path> screenshot;  // render off screen to this PNG
   int width = 1600, height = 1000;
   CameraSpec camera;

@@ -153,6 +153,27 @@ TEST_F(RenderCommand, FalseColourPngHasPictureAndLegend) {
   EXPECT_GT(dark, 200u) << "legend text and frame";
 }
 
+TEST_F(RenderCommand, TheScaleFollowsThePictureUnlessAsked) {
+  const auto exr = scratch() / "scale.exr";
+  const auto png = scratch() / "scale.png";
+  const auto scale_of = [&](const std::string& extra) {
+    const auto r = render(quoted(out_dir()) + " -o " + quoted(exr) + " --size 160x100 " +
+                              "--array E_total --false-colour " + quoted(png) + extra,
+                          scratch());
+    EXPECT_EQ(r.status, 0) << r.err;
+    const auto at = r.out.find(png.string() + " (");
+    return at == std::string::npos ? std::string() : r.out.substr(at + png.string().size() + 2, 3);
+  };
+  // The occluder: the plate's top at 1000 lux is 6× the floor's median lit value: linear.
+  EXPECT_EQ(scale_of(""), "lin");
+  EXPECT_EQ(scale_of(" --log"), "log");
+  EXPECT_EQ(scale_of(" --range 10,500 --log"), "log");
+  EXPECT_EQ(scale_of(" --range 0,1000"), "lin");
+  EXPECT_EQ(scale_of(" --linear"), "lin");
+  const auto both = render(quoted(out_dir()) + " -o " + quoted(exr) + " --log --linear", scratch());
+  EXPECT_EQ(both.status, 2);
+}
+
 struct BadCase {
   const char* name;
   std::string args;  // after the output folder; "{dir}" is the scratch folder

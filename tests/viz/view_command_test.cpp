@@ -4,12 +4,14 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <set>
 #include <string>
 
 #include "tests/viz/box_result.hpp"
 #include "tests/viz/viz_test_support.hpp"
+#include "viz/base/colour_map.hpp"
 
 namespace imrad {
 namespace {
@@ -21,8 +23,15 @@ using viz_test::RunResult;
 using viz_test::ScratchDir;
 
 const Rgb kWhite{255, 255, 255};
-const Rgb kBlue{0, 0, 255};  // the lowest colour of the scale
-const Rgb kRed{255, 0, 0};   // the highest
+// The lowest and highest colours of the scale (viz/base/colour_map.hpp).
+Rgb scale_colour(double t) {
+  const auto rgb = perceptual_colour(t);
+  return Rgb{static_cast<int>(std::lround(255 * rgb[0])),
+             static_cast<int>(std::lround(255 * rgb[1])),
+             static_cast<int>(std::lround(255 * rgb[2]))};
+}
+const Rgb kLowest = scale_colour(0.0);
+const Rgb kHighest = scale_colour(1.0);
 
 // Pixels of the 3D view that are not background: the legend strip on the right is left out.
 std::vector<Rgb> scene_pixels(const Image& image) {
@@ -169,10 +178,10 @@ TEST_F(ViewCommand, ScreenshotOfASolvedSceneHasTheSizeAndShowsTheScene) {
   EXPECT_GT(distinct_colours(image), 50U);
   const std::vector<Rgb> scene = scene_pixels(image);
   EXPECT_GT(static_cast<double>(scene.size()), 0.2 * 640 * 400 * 0.6);
-  EXPECT_GT(fraction_near(scene, kBlue), 0.05);  // the umbra: 0 lux, the lowest colour
+  EXPECT_GT(fraction_near(scene, kLowest), 0.05);  // the umbra: 0 lux, the lowest colour
 }
 
-TEST_F(ViewCommand, WireframeDrawsDarkMeshLines) {
+TEST_F(ViewCommand, WireframeDrawsMeshLinesInTheirOwnHue) {
   IMRAD_REQUIRE_DISPLAY();
   const auto dark_count = [&](const std::string& extra) {
     const fs::path png = dir_.path() / "wire.png";
@@ -184,17 +193,17 @@ TEST_F(ViewCommand, WireframeDrawsDarkMeshLines) {
     if (!extra.empty()) {
       EXPECT_NE(r.out.find("lines: interaction mesh of bulb"), std::string::npos) << r.out;
     }
-    std::size_t dark = 0;
+    std::size_t cyan = 0;
     for (const Rgb& p : scene_pixels(viz_test::read_png(png))) {
-      // Near black: the false colours are fully saturated and bright (max channel 255), and
-      // blends of two of them along an edge keep a channel at 128 or more.
-      dark += std::max({p[0], p[1], p[2]}) < 100 ? 1 : 0;
+      // The lines' cyan: the colour map's blue channel never exceeds 140, and where it is
+      // highest its red is 252; blends of two of its colours stay within that.
+      cyan += p[2] > 160 && p[0] < 90 ? 1 : 0;
     }
-    return dark;
+    return cyan;
   };
   const std::size_t plain = dark_count("");
   const std::size_t wire = dark_count(" --wireframe");
-  EXPECT_LT(plain, 50U);  // the false colours have no dark greys
+  EXPECT_LT(plain, 50U);  // the false colours have no cyan
   EXPECT_GT(wire, 2000U) << "mesh lines drawn";
 }
 
@@ -235,12 +244,12 @@ TEST_F(ViewColours, LayerColoursByThatLayersArrayWithBackFacesCulled) {
   const std::vector<Rgb> from_above = render("--layer a --camera top", &run);
   EXPECT_NE(run.out.find("E_a [lux], linear 100 .. 300"), std::string::npos) << run.out;
   ASSERT_GT(from_above.size(), 10000U);
-  EXPECT_GT(fraction_near(from_above, kBlue), 0.95);
+  EXPECT_GT(fraction_near(from_above, kLowest), 0.95);
   // From below, the floor is culled and the ceiling's 300 lux (the top of the scale) shows.
   const std::vector<Rgb> from_below =
       render("--layer a --camera pos=0.5,0.5,-4:target=0.5,0.5,0.5:up=0,1,0");
   ASSERT_GT(from_below.size(), 10000U);
-  EXPECT_GT(fraction_near(from_below, kRed), 0.95);
+  EXPECT_GT(fraction_near(from_below, kHighest), 0.95);
 }
 
 TEST_F(ViewColours, LayerIsTheSameAsAskingForItsArray) {
@@ -249,8 +258,8 @@ TEST_F(ViewColours, LayerIsTheSameAsAskingForItsArray) {
   const std::vector<Rgb> by_array = render("--array E_b --camera top");
   EXPECT_EQ(by_layer, by_array);
   // E_b ramps over the whole scale across the floor: both ends and much between.
-  EXPECT_GT(fraction_near(by_layer, kBlue), 0.02);
-  EXPECT_GT(fraction_near(by_layer, kRed), 0.02);
+  EXPECT_GT(fraction_near(by_layer, kLowest), 0.02);
+  EXPECT_GT(fraction_near(by_layer, kHighest), 0.02);
   EXPECT_GT(std::set<Rgb>(by_layer.begin(), by_layer.end()).size(), 100U);
   // Another layer gives another picture (E_a is one colour on the floor).
   const std::vector<Rgb> other = render("--layer a --camera top");

@@ -10,7 +10,26 @@ void ValueStats::add(double value) {
   if (!std::isfinite(value)) return;
   min = std::min(min, value);
   max = std::max(max, value);
-  if (value > 0.0) min_positive = std::min(min_positive, value);
+  if (value > 0.0) {
+    min_positive = std::min(min_positive, value);
+    const double bin = std::floor((std::log10(value) - kLowestDecade) * kBinsPerDecade);
+    const auto last = static_cast<double>(positive_bins.size() - 1);
+    ++positive_bins[static_cast<std::size_t>(std::clamp(bin, 0.0, last))];
+  }
+}
+
+double ValueStats::positive_quantile(double fraction) const {
+  std::uint64_t total = 0;
+  for (std::uint32_t n : positive_bins) total += n;
+  if (total == 0) return 0.0;
+  const double wanted = fraction * static_cast<double>(total);
+  std::uint64_t seen = 0;
+  for (std::size_t i = 0; i < positive_bins.size(); ++i) {
+    seen += positive_bins[i];
+    if (static_cast<double>(seen) >= wanted)
+      return std::pow(10.0, kLowestDecade + static_cast<double>(i + 1) / kBinsPerDecade);
+  }
+  return max;
 }
 
 ColorRange color_range(const ValueStats& stats, bool log_scale) {

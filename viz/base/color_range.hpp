@@ -1,5 +1,7 @@
 #pragma once
 // The value range a colour scale spans, linear or logarithmic. No VTK.
+#include <array>
+#include <cstdint>
 #include <limits>
 #include <vector>
 
@@ -10,9 +12,16 @@ struct ValueStats {
   double min = std::numeric_limits<double>::infinity();
   double max = -std::numeric_limits<double>::infinity();
   double min_positive = std::numeric_limits<double>::infinity();
+  // Positive values by tenth of a decade from 1e-6 (the first bin takes all below, the last all
+  // above 1e9): their quantiles, which a few specks near 0 do not move.
+  static constexpr double kBinsPerDecade = 10.0, kLowestDecade = -6.0;
+  std::array<std::uint32_t, 150> positive_bins{};
 
   void add(double value);
   bool empty() const { return !(min <= max); }
+  // The value below which `fraction` of the positive values lie, to a tenth of a decade (the
+  // bin's upper edge); 0 when there is none.
+  double positive_quantile(double fraction) const;
 };
 
 struct ColorRange {

@@ -14,6 +14,7 @@
 #include <numbers>
 
 #include "viz/base/array_units.hpp"
+#include "viz/base/colour_map.hpp"
 
 namespace imrad::viz {
 namespace {
@@ -21,7 +22,9 @@ namespace {
 constexpr double kPi = std::numbers::pi;
 constexpr double kBackground[3] = {1.0, 1.0, 1.0};
 constexpr double kNoDataGrey[3] = {0.72, 0.72, 0.72};
-constexpr double kLineColour[3] = {0.08, 0.08, 0.1};
+// Mesh lines in a hue the colour map never takes (it runs black, purple, crimson, orange, pale
+// yellow), so they show over its dark end as over its light one.
+constexpr double kLineColour[3] = {0.0, 0.78, 1.0};
 
 std::string format_value(double value) {
   char text[32];
@@ -70,9 +73,10 @@ ViewScene::ViewScene(const MultiblockFile& result, const std::vector<vtkDataSet*
   scene_->AddActor(lines_);
 
   table_->SetNumberOfTableValues(256);
-  table_->SetHueRange(0.667, 0.0);  // blue (dark) to red (bright), the lighting false colours
-  table_->SetSaturationRange(1.0, 1.0);
-  table_->SetValueRange(1.0, 1.0);
+  for (int i = 0; i < 256; ++i) {
+    const auto rgb = perceptual_colour((i + 0.5) / 256.0);
+    table_->SetTableValue(i, rgb[0], rgb[1], rgb[2], 1.0);
+  }
   table_->SetNanColor(kNoDataGrey[0], kNoDataGrey[1], kNoDataGrey[2], 1.0);
 
   bar_->SetLookupTable(table_);

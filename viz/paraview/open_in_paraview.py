@@ -9,20 +9,21 @@ What it sets up:
 - colour by E_total, or --array;
 - the perceptual map "Inferno (matplotlib)";
 - a legend titled with the unit ("E_total (lux)");
-- a logarithmic scale when the values span more than 100:1 (sun patches beside shade).
+- a logarithmic scale when the brightest value is over 10 times the median lit value (sun
+  patches in a room), as imrad view and imrad render choose.
 
 --screenshot saves the view as a PNG and exits; otherwise, under pvpython, the view is
 rendered once. The folder is the one this script lies in, or the current folder when ParaView
 runs it without a file name.
 """
-import math
 import os
 import sys
 
 from paraview import servermanager
 from paraview import simple as pv
 
-LOG_SCALE_ABOVE = 100.0  # max / min of the positive values
+LOG_SCALE_ABOVE = 10.0  # max / the median of the positive values (as imrad view)
+LOW_QUANTILE = 0.5
 UNITS = {"L_cd_m2": "cd/m²", "residue_lm": "lm", "area_m2": "m²"}
 
 
@@ -57,9 +58,10 @@ def unit_of(array):
 
 
 def positive_range(source, array):
-    """Smallest positive and largest value of a point array over every block."""
+    """The median and the largest of the positive values of a point array over every block:
+    a few specks near 0 (a corner under a table) do not count."""
     data = servermanager.Fetch(source)
-    lo, hi = math.inf, 0.0
+    positive = []
     iterator = data.NewIterator()
     iterator.InitTraversal()
     while not iterator.IsDoneWithTraversal():
@@ -68,13 +70,16 @@ def positive_range(source, array):
             for k in range(values.GetNumberOfTuples()):
                 v = values.GetValue(k)
                 if v > 0.0:
-                    lo, hi = min(lo, v), max(hi, v)
+                    positive.append(v)
         iterator.GoToNextItem()
-    return (lo, hi) if hi > 0.0 else (0.0, 1.0)
+    if not positive:
+        return (0.0, 1.0)
+    positive.sort()
+    return (positive[int(LOW_QUANTILE * (len(positive) - 1))], positive[-1])
 
 
 def colour_by(display, source, array, allow_log=True):
-    """Inferno on `array`, logarithmic when its lit values span over 100:1 (`allow_log`).
+    """Inferno on `array`, logarithmic when its top is over 10× its median lit value (`allow_log`).
     Returns the colour transfer function. (imrad_figures.py colours through this too.)"""
     display.Ambient, display.Diffuse = 1.0, 0.0  # the map's own colours, unshaded
     pv.ColorBy(display, ("POINTS", array))
@@ -82,8 +87,8 @@ def colour_by(display, source, array, allow_log=True):
     lut.ApplyPreset("Inferno (matplotlib)", True)
     lo, hi = positive_range(source, array)
     if allow_log and lo > 0.0 and hi / lo > LOG_SCALE_ABOVE:
-        # A log scale needs a positive minimum: the smallest lit value, at most 1e-3 of the top.
-        lut.RescaleTransferFunction(max(lo, hi * 1e-3), hi)
+        # Four decades below the top, as imrad view's log scale.
+        lut.RescaleTransferFunction(hi * 1e-4, hi)
         lut.UseLogScale = 1
     else:
         lut.UseLogScale = 0

@@ -1,7 +1,6 @@
 #include "viz/render/false_colour.hpp"
 
 #include <vtkImageData.h>
-#include <vtkLookupTable.h>
 #include <vtkNew.h>
 #include <vtkPNGWriter.h>
 #include <vtkStdString.h>
@@ -16,6 +15,7 @@
 
 #include "io/output/atomic_file.hpp"
 #include "viz/base/array_units.hpp"
+#include "viz/base/colour_map.hpp"
 #include "viz/base/vtk_errors.hpp"
 
 namespace imrad {
@@ -25,23 +25,15 @@ using Rgb = std::array<unsigned char, 3>;
 constexpr int kColours = 256;  // as the viewer's lookup table
 const Rgb kBlack{0, 0, 0};
 
-// The viewer's table (viz/internal/view_scene.cpp): hue 0.667 (blue) → 0 (red), full saturation.
+// The viewer's table (viz/internal/view_scene.cpp): the perceptual map at 256 steps.
 const std::vector<Rgb>& colour_table() {
   static const std::vector<Rgb> table = [] {
-    vtkNew<vtkLookupTable> lut;
-    lut->SetNumberOfTableValues(kColours);
-    lut->SetHueRange(0.667, 0.0);
-    lut->SetSaturationRange(1.0, 1.0);
-    lut->SetValueRange(1.0, 1.0);
-    lut->Build();
     std::vector<Rgb> colours(kColours);
     for (int i = 0; i < kColours; ++i) {
-      double rgba[4];
-      lut->GetTableValue(i, rgba);
-      for (std::size_t c = 0; c < 3; ++c) {
+      const auto rgb = perceptual_colour((i + 0.5) / kColours);
+      for (std::size_t c = 0; c < 3; ++c)
         colours[static_cast<std::size_t>(i)][c] =
-            static_cast<unsigned char>(std::lround(255.0 * rgba[c]));
-      }
+            static_cast<unsigned char>(std::lround(255.0 * rgb[c]));
     }
     return colours;
   }();

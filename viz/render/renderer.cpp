@@ -9,6 +9,7 @@
 #include "io/input_error.hpp"
 #include "io/vtk/exr_writer.hpp"
 #include "viz/base/array_units.hpp"
+#include "viz/base/colour_map.hpp"
 #include "viz/base/view_source.hpp"
 #include "viz/render/false_colour.hpp"
 #include "viz/render/luminance_image.hpp"
@@ -43,7 +44,7 @@ void check_options(const RenderOptions& options) {
       throw InputError("--range " + number(r.lo) + "," + number(r.hi) +
                        ": expected LO,HI with LO < HI");
     }
-    if (options.log_scale && !(r.lo > 0.0)) {
+    if (options.log_scale.value_or(false) && !(r.lo > 0.0)) {
       throw InputError("--range " + number(r.lo) + "," + number(r.hi) +
                        ": a log scale needs LO > 0");
     }
@@ -83,11 +84,15 @@ int run_renderer(const RenderOptions& options) {
     std::cerr << "imrad render: cannot write " << options.exr.string() << ": " << e.what() << "\n";
     return 1;
   }
-  const ColorRange range = options.range.value_or(false_colour_range(image, options.log_scale));
+  // Log when asked, or by default by the picture's values (colour_map.hpp); a range given with
+  // LO ≤ 0 cannot be log.
+  const bool log_scale = options.log_scale.value_or(log_scale_suits(surface_value_stats(image)) &&
+                                                    (!options.range || options.range->lo > 0.0));
+  const ColorRange range = options.range.value_or(false_colour_range(image, log_scale));
   if (options.false_colour_png) {
     FalseColourSettings colours;
     colours.array_name = array_name;
-    colours.log_scale = options.log_scale;
+    colours.log_scale = log_scale;
     colours.range = range;
     try {
       write_false_colour_png(image, colours, *options.false_colour_png);
@@ -116,7 +121,7 @@ int run_renderer(const RenderOptions& options) {
               << image.height << ")";
     if (options.false_colour_png) {
       std::cout << " and " << options.false_colour_png->string() << " ("
-                << (options.log_scale ? "log " : "linear ") << number(range.lo) << " .. "
+                << (log_scale ? "log " : "linear ") << number(range.lo) << " .. "
                 << number(range.hi) << ")";
     }
     std::cout << "\n";

@@ -16,7 +16,7 @@ struct RenderOptions {
   std::filesystem::path exr;    // the image to write
   std::optional<std::filesystem::path> false_colour_png;
   std::optional<std::string> array;  // default L_cd_m2
-  bool log_scale = false;            // of the false colours only
+  std::optional<bool> log_scale;     // of the false colours only; none: log above 100:1
   std::optional<ColorRange> range;   // of the false colours; default the picture's own
   bool cull_back_faces = true;       // rays pass through back faces (see luminance_image.hpp)
   int width = 1600, height = 1000;
