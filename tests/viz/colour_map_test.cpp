@@ -14,8 +14,7 @@ double lightness(const std::array<double, 3>& srgb) {
   const auto linear = [](double c) {
     return c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4);
   };
-  const double y =
-      0.2126 * linear(srgb[0]) + 0.7152 * linear(srgb[1]) + 0.0722 * linear(srgb[2]);
+  const double y = 0.2126 * linear(srgb[0]) + 0.7152 * linear(srgb[1]) + 0.0722 * linear(srgb[2]);
   return y > 216.0 / 24389.0 ? 116.0 * std::cbrt(y) - 16.0 : y * 24389.0 / 27.0;
 }
 
@@ -30,8 +29,8 @@ TEST(ColourMap, LightnessRisesInNearlyEvenStepsFromDarkToLight) {
   EXPECT_GT(lightness(perceptual_colour(1.0)), 90.0);
   // Each quarter of the scale gains between 15 and 35 of the ~94 units.
   for (int q = 0; q < 4; ++q) {
-    const double step = lightness(perceptual_colour((q + 1) / 4.0)) -
-                        lightness(perceptual_colour(q / 4.0));
+    const double step =
+        lightness(perceptual_colour((q + 1) / 4.0)) - lightness(perceptual_colour(q / 4.0));
     EXPECT_GT(step, 15.0) << "quarter " << q;
     EXPECT_LT(step, 35.0) << "quarter " << q;
   }
